@@ -1,0 +1,1 @@
+"""PyBullet world, robot, LiDAR, observations, policies, runner and episode logs."""

@@ -1,0 +1,1 @@
+"""Submissions, sandboxed evaluation, storage, scoring and the web leaderboard."""
