@@ -1,0 +1,59 @@
+"""One folder per scene: ``scene.json``, ``map.png`` + ``map.yaml`` (ROS map_server), ``scene.urdf``, ``meshes/``."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from scenegen.errors import SceneFormatError, ScenegenError
+from scenegen.mapio import save_map
+from scenegen.raster import DEFAULT_RESOLUTION, rasterize
+from scenegen.scene import Scene, scene_from_json, scene_to_json
+from scenegen.urdf import write_urdf
+
+__all__ = ["export_scene", "load_scene", "scene_json_path"]
+
+
+def export_scene(scene: Scene, folder: str | os.PathLike[str], resolution: float = DEFAULT_RESOLUTION) -> Path:
+    """Writes the scene's folder (created if needed; files already there are overwritten).
+
+    Args:
+        scene: The scene.
+        folder: Output folder.
+        resolution: Occupancy-map resolution, m/px.
+
+    Returns:
+        The folder.
+
+    Raises:
+        ScenegenError: the folder cannot be created or written.
+    """
+    out = Path(folder)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "scene.json").write_text(scene_to_json(scene))
+        save_map(rasterize(scene, resolution), out, stem="map", resolution=resolution)
+        write_urdf(scene, out)
+    except OSError as err:
+        raise ScenegenError(f"cannot write scene folder {str(out)!r} ({err.strerror}); choose a writable --out") from None
+    return out
+
+
+def scene_json_path(path: str | os.PathLike[str]) -> Path:
+    """``path`` itself for a JSON file, ``path/scene.json`` for a scene folder."""
+    p = Path(path)
+    return p / "scene.json" if p.is_dir() else p
+
+
+def load_scene(path: str | os.PathLike[str]) -> Scene:
+    """Reads a scene from its folder or its ``scene.json``.
+
+    Raises:
+        SceneFormatError: missing or corrupt file (the bad field is named).
+    """
+    p = scene_json_path(path)
+    try:
+        text = p.read_text()
+    except OSError as err:
+        raise SceneFormatError(f"cannot read scene {str(p)!r} ({err.strerror}); give a scene folder or scene.json") from None
+    return scene_from_json(text, source=str(p))
