@@ -89,7 +89,7 @@ def episodes_to_json(episodes: Sequence[Episode], scene_id: str, scene_hash: str
         "params": params,
         "episodes": [{"index": e.index, "start": list(e.start), "goal": list(e.goal)} for e in episodes],
     }
-    return json.dumps(data, indent=1, sort_keys=True) + "\n"
+    return json.dumps(data, sort_keys=True, separators=(",", ":")) + "\n"
 
 
 def episodes_from_json(text: str, source: str = "episodes.json") -> tuple[dict, list[Episode]]:

@@ -232,7 +232,7 @@ class Scene:
 
 def scene_to_json(scene: Scene) -> str:
     """Canonical, byte-stable JSON text of a scene (floats written with ``repr``, so the round trip is exact)."""
-    return json.dumps(scene.to_dict(), indent=1, sort_keys=True) + "\n"
+    return json.dumps(scene.to_dict(), sort_keys=True, separators=(",", ":")) + "\n"
 
 
 def scene_from_json(text: str, source: str = "scene.json") -> Scene:

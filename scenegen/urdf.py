@@ -26,8 +26,9 @@ _COLORS = {
 
 
 def _f(value: float) -> str:
-    # repr keeps every digit, so the URDF is as exact as scene.json and byte-stable across runs.
-    return repr(float(value))
+    # Micrometre precision is far below a grid pixel and keeps the URDF short; the exact values live in scene.json.
+    text = f"{float(value):.6f}".rstrip("0").rstrip(".")
+    return "0" if text in ("", "-0") else text
 
 
 def polygon_mesh(obstacle: Obstacle) -> trimesh.Trimesh:

@@ -1,0 +1,559 @@
+"""Read and write occupancy grids as ROS map_server maps (YAML + PGM/PNG image).
+
+In memory a map is an :class:`OccupancyMap`: a ``(H, W)`` ``uint8`` grid with 1 = obstacle and 0 = free, row 0
+being the TOP row (largest y), plus the map_server metadata (resolution in m/px, origin ``(x, y, yaw)`` of the
+lower-left pixel corner in metres/radians) and an optional mask of the cells the file marked as unknown.
+
+Loading follows nav2's ``map_io`` (``loadMapYaml`` / ``loadMapFromFile``) so that maps from gmapping, slam_toolbox
+or nav2's map_saver load as ROS would load them:
+
+* The YAML must hold ``image``, ``resolution``, ``origin`` (3 numbers), ``negate`` (0/1 or a bool),
+  ``occupied_thresh`` and ``free_thresh``; ``mode`` (``trinary``, ``scale`` or ``raw``, any case) is optional and
+  defaults to ``trinary``. Other keys are ignored (map_server ignores them too). A relative ``image`` path is
+  resolved against the YAML's folder. Numbers written as strings (``"0.05"``, ``5e-2``, which PyYAML reads as a
+  string) are accepted, as yaml-cpp accepts them.
+* Pixel shade ``s`` is the mean of the colour channels divided by the image's maximum value (255 for 8-bit images,
+  65535 for 16-bit PNGs, the header's maxval for PGM/PPM). In ``trinary`` mode an alpha channel is averaged in
+  (opaque = 1), exactly as map_server does. The occupancy is ``p = 1 - s`` (``p = s`` when ``negate`` is set),
+  i.e. ``p = (255 - value) / 255`` for an 8-bit grey image.
+* ``trinary``: ``p > occupied_thresh`` -> occupied, ``p < free_thresh`` -> free, anything else -> unknown.
+* ``scale``: map_server grades the band between the thresholds as a probability; a binary grid cannot hold
+  grades, so here the band is unknown, exactly as in ``trinary``. As in map_server, the colour channels alone are
+  averaged and every pixel that is not fully opaque is unknown.
+* ``raw``: as in nav2, the pixel value ``v = round(255 * s)`` *is* the occupancy in percent (``negate`` is
+  ignored) and values above 100 are unknown. For the binary grid ``p = v / 100`` is thresholded as in
+  ``trinary``.
+* Unknown cells become free (``unknown_as="free"``, the default) or obstacles (``unknown_as="occupied"``); the
+  :attr:`OccupancyMap.unknown` mask keeps them either way (``None`` when the map has no unknown cell).
+
+Note that the thresholds decide what "unknown" is: the usual grey value 205 gives ``p = 50/255 = 0.196078``, which is
+unknown under ``free_thresh: 0.196`` but *free* under ``free_thresh: 0.25`` (nav2's ``depot`` map, for example).
+
+Writing (:func:`save_map`) produces the DESIGN.md pair: ``<stem>.png`` with occupied 0 and free 254, and
+``<stem>.yaml`` with the keys ``image, resolution, origin, negate, occupied_thresh, free_thresh, mode`` in that
+order. Output is byte-deterministic for a given OpenCV build (fixed key order, shortest round-trip float text,
+PNG compression level 9).
+
+Errors are :class:`scenegen.errors.MapFormatError` with a one-line message naming the bad value or path and the fix.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import cv2
+import numpy as np
+import yaml
+
+from scenegen.errors import MapFormatError
+
+__all__ = [
+    "DEFAULT_FREE_THRESH",
+    "DEFAULT_OCCUPIED_THRESH",
+    "DEFAULT_RESOLUTION",
+    "MAP_MODES",
+    "PNG_FREE",
+    "PNG_OCCUPIED",
+    "PNG_UNKNOWN",
+    "OccupancyMap",
+    "load_map",
+    "save_map",
+]
+
+DEFAULT_RESOLUTION = 0.05
+"""Resolution in m/px of a bare image and the default of :func:`save_map`."""
+DEFAULT_OCCUPIED_THRESH = 0.65
+"""map_server ``occupied_thresh`` written by :func:`save_map` and assumed for a bare image."""
+DEFAULT_FREE_THRESH = 0.196
+"""map_server ``free_thresh`` written by :func:`save_map` and assumed for a bare image."""
+MAP_MODES = ("trinary", "scale", "raw")
+"""The map_server ``mode`` values understood by :func:`load_map`."""
+PNG_OCCUPIED = 0
+"""Pixel value of an occupied cell in a written PNG."""
+PNG_FREE = 254
+"""Pixel value of a free cell in a written PNG."""
+PNG_UNKNOWN = 205
+"""Pixel value of an unknown cell in map_saver output (never written by :func:`save_map`)."""
+
+_REQUIRED_KEYS = ("image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh")
+_YAML_SUFFIXES = frozenset({".yaml", ".yml"})
+_SCENE_MAP_NAME = "map.yaml"
+_STEM_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9._-]*")
+_PNG_PARAMS = (cv2.IMWRITE_PNG_COMPRESSION, 9)
+
+
+@dataclass(frozen=True, eq=False)
+class OccupancyMap:
+    """A binary occupancy grid with its map_server metadata.
+
+    The arrays are copied on construction and made read-only, so a map can be shared freely. Equality is identity
+    (arrays have no single truth value); compare ``grid`` with ``np.array_equal`` instead.
+
+    Attributes:
+        grid: ``(H, W)`` ``uint8`` array, 1 = obstacle, 0 = free. Row 0 is the TOP row (largest y), column 0 the
+            left column (smallest x). Read-only.
+        resolution: Cell size in m/px (> 0).
+        origin: ``(x, y, yaw)`` of the lower-left corner of the lower-left pixel, in metres and radians
+            (map_server convention).
+        unknown: ``(H, W)`` ``bool`` mask of the cells the file marked unknown (they hold 0 or 1 in ``grid``
+            according to ``unknown_as`` at load time), or ``None`` when there are none. Read-only.
+    """
+
+    grid: np.ndarray
+    resolution: float
+    origin: tuple[float, float, float]
+    unknown: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        grid = np.asarray(self.grid)
+        if grid.ndim != 2 or grid.size == 0:
+            raise MapFormatError(
+                f"OccupancyMap grid must be a non-empty 2-D (H, W) array, got shape {grid.shape}; pass one row per "
+                "image row"
+            )
+        _check_binary(grid, "OccupancyMap grid")
+        grid = np.ascontiguousarray(grid != 0, dtype=np.uint8).copy()
+        grid.flags.writeable = False
+        object.__setattr__(self, "grid", grid)
+        object.__setattr__(self, "resolution", _positive_float(self.resolution, "resolution", "OccupancyMap"))
+        object.__setattr__(self, "origin", _origin_tuple(self.origin, "OccupancyMap"))
+        if self.unknown is not None:
+            unknown = np.asarray(self.unknown)
+            if unknown.shape != grid.shape:
+                raise MapFormatError(
+                    f"OccupancyMap unknown mask has shape {unknown.shape} but grid has shape {grid.shape}; pass a "
+                    "mask of the grid's shape or None"
+                )
+            _check_binary(unknown, "OccupancyMap unknown mask")
+            unknown = np.ascontiguousarray(unknown != 0, dtype=bool).copy()
+            unknown.flags.writeable = False
+            object.__setattr__(self, "unknown", unknown)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """``(H, W)`` of the grid in pixels."""
+        return (int(self.grid.shape[0]), int(self.grid.shape[1]))
+
+    @property
+    def width_m(self) -> float:
+        """Width of the map in metres (``W * resolution``)."""
+        return self.grid.shape[1] * self.resolution
+
+    @property
+    def height_m(self) -> float:
+        """Height of the map in metres (``H * resolution``)."""
+        return self.grid.shape[0] * self.resolution
+
+    def cell_centers(self) -> tuple[np.ndarray, np.ndarray]:
+        """World coordinates of every cell centre.
+
+        Cell ``(r, c)`` has map-frame centre ``((c + 0.5) * res, (H - r - 0.5) * res)``, which is then rotated by
+        the origin's yaw and shifted by its ``(x, y)``; with origin ``(0, 0, 0)`` this is DESIGN.md's
+        ``x = (c + 0.5) * res, y = height_m - (r + 0.5) * res``.
+
+        Returns:
+            ``(x, y)``: two ``(H, W)`` ``float64`` arrays in metres.
+        """
+        h, w = self.shape
+        cols = (np.arange(w, dtype=np.float64) + 0.5) * self.resolution
+        rows = (h - np.arange(h, dtype=np.float64) - 0.5) * self.resolution
+        mx, my = np.meshgrid(cols, rows)
+        ox, oy, yaw = self.origin
+        if yaw == 0.0:
+            return mx + ox, my + oy
+        cos_y, sin_y = math.cos(yaw), math.sin(yaw)
+        return ox + cos_y * mx - sin_y * my, oy + sin_y * mx + cos_y * my
+
+
+def load_map(path: str | os.PathLike[str], *, unknown_as: Literal["free", "occupied"] = "free") -> OccupancyMap:
+    """Load a ROS map_server map as a binary occupancy grid.
+
+    Args:
+        path: One of: a map_server YAML (``.yaml``/``.yml``) naming a PGM or PNG image (relative to the YAML's folder
+            or absolute); a bare image (PNG, PGM, ...) read in map_server convention with resolution 0.05 m/px,
+            origin ``(0, 0, 0)``, negate 0, ``occupied_thresh`` 0.65, ``free_thresh`` 0.196, trinary mode; or a
+            scene folder holding ``map.yaml``.
+        unknown_as: What unknown cells become in ``grid``: ``"free"`` (0, the default) or ``"occupied"`` (1).
+
+    Returns:
+        The map; ``grid`` is ``(H, W)`` for an image ``W`` pixels wide and ``H`` high, row 0 = image top row.
+
+    Raises:
+        MapFormatError: The path, YAML or image is missing or unreadable, a required key is missing, or a value
+            (resolution, origin, negate, thresholds, mode) is invalid. The message names the path/key and the fix.
+    """
+    if unknown_as not in ("free", "occupied"):
+        raise MapFormatError(f"unknown_as must be 'free' or 'occupied', got {unknown_as!r}")
+    p = Path(os.fspath(path))
+    if p.is_dir():
+        yaml_path = p / _SCENE_MAP_NAME
+        if not yaml_path.is_file():
+            raise MapFormatError(
+                f"scene folder {p} has no {_SCENE_MAP_NAME}; pass a map_server YAML or a PNG/PGM image instead"
+            )
+        return _load_yaml_map(yaml_path, unknown_as)
+    if not p.exists():
+        raise MapFormatError(
+            f"map file {p} does not exist; pass a map_server .yaml, a PNG/PGM image or a scene folder holding "
+            f"{_SCENE_MAP_NAME}"
+        )
+    if p.suffix.lower() in _YAML_SUFFIXES:
+        return _load_yaml_map(p, unknown_as)
+    shade, alpha, color = _read_image(p, context=f"map image {p}")
+    grid, unknown = _classify(
+        shade,
+        alpha,
+        color,
+        negate=False,
+        occupied_thresh=DEFAULT_OCCUPIED_THRESH,
+        free_thresh=DEFAULT_FREE_THRESH,
+        mode="trinary",
+        unknown_as=unknown_as,
+    )
+    return OccupancyMap(grid=grid, resolution=DEFAULT_RESOLUTION, origin=(0.0, 0.0, 0.0), unknown=unknown)
+
+
+def save_map(
+    grid: np.ndarray,
+    folder: str | os.PathLike[str],
+    *,
+    stem: str = "map",
+    resolution: float = DEFAULT_RESOLUTION,
+    origin: tuple[float, float, float] | list[float] = (0.0, 0.0, 0.0),
+) -> tuple[Path, Path]:
+    """Write a binary grid as a map_server pair ``<stem>.png`` + ``<stem>.yaml``.
+
+    The PNG is 8-bit grey, occupied 0 and free 254 (no unknown cells: the grid is binary). The YAML is, in this
+    key order: ``image: <stem>.png``, ``resolution``, ``origin: [x, y, yaw]``, ``negate: 0``,
+    ``occupied_thresh: 0.65``, ``free_thresh: 0.196``, ``mode: trinary``. The same arguments always give the same
+    bytes. The folder is created if needed; each file is written to a temporary name and renamed into place.
+
+    Args:
+        grid: ``(H, W)`` array holding only 0 (free) and 1 (obstacle), any integer, bool or float dtype; row 0 is
+            the TOP row.
+        folder: Output folder.
+        stem: File name without extension (letters, digits, ``._-``; no path separators).
+        resolution: Cell size in m/px (> 0).
+        origin: ``(x, y, yaw)`` of the lower-left pixel corner, metres and radians.
+
+    Returns:
+        ``(png_path, yaml_path)``.
+
+    Raises:
+        MapFormatError: The grid is not 2-D or not binary, ``stem``/``resolution``/``origin`` is invalid, or the
+            folder cannot be created or written.
+    """
+    arr = np.asarray(grid)
+    if arr.ndim != 2 or arr.size == 0:
+        raise MapFormatError(
+            f"save_map grid must be a non-empty 2-D (H, W) array, got shape {arr.shape}; pass one row per image row"
+        )
+    _check_binary(arr, "save_map grid")
+    if not isinstance(stem, str) or not _STEM_RE.fullmatch(stem):
+        raise MapFormatError(
+            f"save_map stem {stem!r} is not a plain file name; use letters, digits, '.', '_' or '-' (no folders, "
+            "no extension needed)"
+        )
+    res = _positive_float(resolution, "resolution", "save_map")
+    org = _origin_tuple(origin, "save_map")
+
+    image = np.where(arr != 0, PNG_OCCUPIED, PNG_FREE).astype(np.uint8)
+    ok, buf = cv2.imencode(".png", image, list(_PNG_PARAMS))
+    if not ok:  # pragma: no cover - OpenCV always encodes a 2-D uint8 array
+        raise MapFormatError(f"OpenCV could not encode the {arr.shape} grid as PNG")
+    png_name = f"{stem}.png"
+    yaml_text = (
+        f"image: {png_name}\n"
+        f"resolution: {_yaml_float(res)}\n"
+        f"origin: [{', '.join(_yaml_float(v) for v in org)}]\n"
+        "negate: 0\n"
+        f"occupied_thresh: {_yaml_float(DEFAULT_OCCUPIED_THRESH)}\n"
+        f"free_thresh: {_yaml_float(DEFAULT_FREE_THRESH)}\n"
+        "mode: trinary\n"
+    )
+
+    out = Path(os.fspath(folder))
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise MapFormatError(
+            f"cannot create map output folder {out} ({exc.strerror or exc}); choose a writable folder"
+        ) from exc
+    png_path = out / png_name
+    yaml_path = out / f"{stem}.yaml"
+    _write_atomic(png_path, buf.tobytes())
+    _write_atomic(yaml_path, yaml_text.encode("utf-8"))
+    return png_path, yaml_path
+
+
+# --------------------------------------------------------------------------------------------------------------
+# helpers
+
+
+def _load_yaml_map(yaml_path: Path, unknown_as: str) -> OccupancyMap:
+    try:
+        text = yaml_path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise MapFormatError(f"cannot read map YAML {yaml_path} ({exc}); check the path and permissions") from exc
+    try:
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        where = ""
+        mark = getattr(exc, "problem_mark", None)
+        if mark is not None:
+            where = f" at line {mark.line + 1}, column {mark.column + 1}"
+        problem = getattr(exc, "problem", None) or type(exc).__name__
+        raise MapFormatError(f"map YAML {yaml_path} cannot be parsed{where}: {problem}; fix the YAML syntax") from exc
+    if not isinstance(doc, dict):
+        raise MapFormatError(
+            f"map YAML {yaml_path} must be a mapping with keys {', '.join(_REQUIRED_KEYS)}, got "
+            f"{type(doc).__name__}; write it as map_server expects"
+        )
+    for key in _REQUIRED_KEYS:
+        if key not in doc or doc[key] is None:
+            raise MapFormatError(
+                f"map YAML {yaml_path} is missing required key '{key}'; add it (map_server needs "
+                f"{', '.join(_REQUIRED_KEYS)})"
+            )
+    ctx = f"map YAML {yaml_path}"
+
+    image_value = doc["image"]
+    if isinstance(image_value, int) and not isinstance(image_value, bool):
+        image_value = str(image_value)
+    if not isinstance(image_value, str) or not image_value.strip():
+        raise MapFormatError(f"{ctx}: 'image' must be a non-empty file name, got {image_value!r}; name the PGM/PNG")
+    image_path = Path(image_value)
+    if not image_path.is_absolute():
+        image_path = yaml_path.parent / image_path
+
+    resolution = _positive_float(doc["resolution"], "resolution", ctx)
+    origin = _origin_tuple(doc["origin"], ctx)
+    negate = _parse_negate(doc["negate"], ctx)
+    occupied_thresh = _finite_float(doc["occupied_thresh"], "occupied_thresh", ctx)
+    free_thresh = _finite_float(doc["free_thresh"], "free_thresh", ctx)
+    if not (0.0 <= free_thresh < occupied_thresh <= 1.0):
+        raise MapFormatError(
+            f"{ctx}: thresholds free_thresh={free_thresh!r}, occupied_thresh={occupied_thresh!r} are invalid; "
+            "need 0 <= free_thresh < occupied_thresh <= 1 (usual values 0.196 and 0.65)"
+        )
+    mode_value = doc.get("mode")
+    if mode_value is None:
+        mode = "trinary"
+    elif isinstance(mode_value, str) and mode_value.strip().lower() in MAP_MODES:
+        mode = mode_value.strip().lower()
+    else:
+        raise MapFormatError(f"{ctx}: unknown mode {mode_value!r}; use one of {', '.join(MAP_MODES)} or omit it")
+
+    if not image_path.is_file():
+        raise MapFormatError(
+            f"{ctx} names image {image_path}, which does not exist; fix the 'image' key (a relative path is "
+            "resolved against the YAML's folder)"
+        )
+    shade, alpha, color = _read_image(image_path, context=f"image {image_path} named by {ctx}")
+    grid, unknown = _classify(
+        shade,
+        alpha,
+        color,
+        negate=negate,
+        occupied_thresh=occupied_thresh,
+        free_thresh=free_thresh,
+        mode=mode,
+        unknown_as=unknown_as,
+    )
+    return OccupancyMap(grid=grid, resolution=resolution, origin=origin, unknown=unknown)
+
+
+def _read_image(path: Path, *, context: str) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """Decode an image into map_server shades.
+
+    Returns:
+        ``(trinary_shade, alpha, color_shade)``: ``(H, W)`` float64 mean shade in [0, 1] with alpha averaged in as
+        map_server's trinary mode does; ``(H, W)`` alpha in [0, 1] or ``None`` without an alpha channel;
+        ``(H, W)`` mean shade of the colour channels only.
+    """
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise MapFormatError(f"cannot read {context} ({exc.strerror or exc}); check the path and permissions") from exc
+    img = cv2.imdecode(np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED) if data else None
+    if img is None or img.size == 0:
+        raise MapFormatError(
+            f"{context} is corrupt or not an image OpenCV can read; re-export it as an 8-bit PGM or PNG"
+        )
+    if img.dtype == np.uint8:
+        maxval = 255.0
+    elif img.dtype == np.uint16:
+        maxval = 65535.0
+    else:
+        raise MapFormatError(f"{context} has pixel type {img.dtype}; re-export it as an 8- or 16-bit PGM or PNG")
+    header_max = _netpbm_maxval(data)
+    if header_max is not None:
+        maxval = float(header_max)
+
+    values = img.astype(np.float64)
+    if values.ndim == 2:
+        values = values[:, :, None]
+    channels = values.shape[2]
+    if channels == 1:
+        color, alpha = values, None
+    elif channels == 2:  # grey + alpha (OpenCV normally expands this to BGRA)
+        color, alpha = np.repeat(values[:, :, :1], 3, axis=2), values[:, :, 1]
+    elif channels == 3:
+        color, alpha = values, None
+    elif channels == 4:
+        color, alpha = values[:, :, :3], values[:, :, 3]
+    else:
+        raise MapFormatError(f"{context} has {channels} channels; re-export it as grey, RGB or RGBA")
+
+    color_mean = np.clip(color.mean(axis=2) / maxval, 0.0, 1.0)
+    if alpha is None:
+        return color_mean, None, color_mean
+    if color.shape[2] == 1:  # map_server always averages R, G and B (equal for grey) with alpha
+        color = np.repeat(color, 3, axis=2)
+    trinary_mean = np.clip((color.sum(axis=2) + alpha) / (4.0 * maxval), 0.0, 1.0)
+    return trinary_mean, np.clip(alpha / maxval, 0.0, 1.0), color_mean
+
+
+def _netpbm_maxval(data: bytes) -> int | None:
+    """The maxval of a PGM/PPM header (P2, P3, P5, P6), or ``None`` for other formats or a malformed header.
+
+    OpenCV returns netpbm samples unscaled, while map_server (ImageMagick) scales them by maxval.
+    """
+    if len(data) < 3 or data[0:1] != b"P" or data[1:2] not in (b"2", b"3", b"5", b"6"):
+        return None
+    tokens: list[bytes] = []
+    i, n = 2, len(data)
+    while len(tokens) < 3 and i < n:
+        ch = data[i : i + 1]
+        if ch == b"#":
+            while i < n and data[i : i + 1] not in (b"\n", b"\r"):
+                i += 1
+        elif ch.isspace():
+            i += 1
+        else:
+            start = i
+            while i < n and not data[i : i + 1].isspace() and data[i : i + 1] != b"#":
+                i += 1
+            tokens.append(data[start:i])
+    if len(tokens) < 3 or not tokens[2].isdigit() or int(tokens[2]) <= 0:
+        return None
+    return int(tokens[2])
+
+
+def _classify(
+    trinary_shade: np.ndarray,
+    alpha: np.ndarray | None,
+    color_shade: np.ndarray,
+    *,
+    negate: bool,
+    occupied_thresh: float,
+    free_thresh: float,
+    mode: str,
+    unknown_as: str,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """Threshold shades into ``(grid uint8 (H, W), unknown bool (H, W) or None)`` following map_server."""
+    if mode == "raw":
+        percent = np.floor(color_shade * 255.0 + 0.5)  # std::round: half away from zero (values are >= 0)
+        in_range = percent <= 100.0
+        p = np.where(in_range, percent / 100.0, 0.0)
+        occupied = in_range & (p > occupied_thresh)
+        free = in_range & (p < free_thresh)
+    else:
+        shade = trinary_shade if mode == "trinary" else color_shade
+        p = shade if negate else 1.0 - shade
+        occupied = p > occupied_thresh
+        free = p < free_thresh
+        if mode == "scale" and alpha is not None:
+            opaque = alpha >= 1.0
+            occupied &= opaque
+            free &= opaque
+    unknown = ~(occupied | free)
+    grid = occupied.astype(np.uint8)
+    if unknown_as == "occupied":
+        grid[unknown] = 1
+    return grid, (unknown if unknown.any() else None)
+
+
+def _check_binary(arr: np.ndarray, what: str) -> None:
+    if arr.dtype == np.bool_:
+        return
+    if not (np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)):
+        raise MapFormatError(f"{what} has dtype {arr.dtype}; pass a numeric array of 0 (free) and 1 (obstacle)")
+    bad = ~((arr == 0) | (arr == 1))
+    if bad.any():
+        r, c = (int(v) for v in np.argwhere(bad)[0])
+        raise MapFormatError(
+            f"{what} is not binary: cell ({r}, {c}) holds {arr[r, c].item()!r} ({int(bad.sum())} cells not 0/1); "
+            "threshold it to 0 (free) / 1 (obstacle) first, e.g. (grid > 0.5).astype(np.uint8)"
+        )
+
+
+def _finite_float(value: Any, key: str, ctx: str) -> float:
+    """A YAML scalar as a finite float; strings are parsed as yaml-cpp would (``"5e-2"``)."""
+    number: float | None = None
+    if isinstance(value, bool):
+        number = None
+    elif isinstance(value, (int, float, np.integer, np.floating)):
+        number = float(value)
+    elif isinstance(value, str):
+        try:
+            number = float(value.strip())
+        except ValueError:
+            number = None
+    if number is None or not math.isfinite(number):
+        raise MapFormatError(f"{ctx}: '{key}' must be a finite number, got {value!r}; write e.g. {key}: 0.05")
+    return number
+
+
+def _positive_float(value: Any, key: str, ctx: str) -> float:
+    number = _finite_float(value, key, ctx)
+    if number <= 0.0:
+        raise MapFormatError(f"{ctx}: '{key}' must be > 0 (metres per pixel), got {value!r}; the default is 0.05")
+    return number
+
+
+def _origin_tuple(value: Any, ctx: str) -> tuple[float, float, float]:
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 3:
+        raise MapFormatError(
+            f"{ctx}: 'origin' must be 3 numbers [x, y, yaw] (metres, metres, radians), got {value!r}; "
+            "write e.g. origin: [0.0, 0.0, 0.0]"
+        )
+    x, y, yaw = (_finite_float(v, "origin", ctx) for v in value)
+    return (x, y, yaw)
+
+
+def _parse_negate(value: Any, ctx: str) -> bool:
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, int) and value in (0, 1):
+        return bool(value)
+    if isinstance(value, str) and value.strip().lower() in ("0", "1", "true", "false"):
+        return value.strip().lower() in ("1", "true")
+    raise MapFormatError(f"{ctx}: 'negate' must be 0 or 1, got {value!r}; use negate: 0 unless white means occupied")
+
+
+def _yaml_float(value: float) -> str:
+    """Shortest round-trip text of a float that PyYAML (YAML 1.1) still reads as a float (``1.0e-05``)."""
+    text = repr(float(value))
+    mantissa, sep, exponent = text.partition("e")
+    if sep and "." not in mantissa:
+        text = f"{mantissa}.0e{exponent}"
+    return text
+
+
+def _write_atomic(path: Path, data: bytes) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        tmp.write_bytes(data)
+        os.replace(tmp, path)
+    except OSError as exc:
+        try:
+            tmp.unlink(missing_ok=True)
+        except OSError:
+            pass
+        raise MapFormatError(f"cannot write {path} ({exc.strerror or exc}); choose a writable output folder") from exc
