@@ -16,7 +16,7 @@ from scenegen.errors import SceneGenerationError, SuiteError
 from scenegen.navigability import clearance_m, navigability
 from scenegen.raster import DEFAULT_RESOLUTION, pixel_centers
 
-__all__ = ["EPISODES_FORMAT_VERSION", "Episode", "sample_episodes", "episodes_to_json", "episodes_from_json"]
+__all__ = ["EPISODES_FORMAT_VERSION", "Episode", "episodes_from_json", "episodes_to_json", "sample_episodes"]
 
 EPISODES_FORMAT_VERSION = 1
 
@@ -77,7 +77,9 @@ def sample_episodes(
         episodes.append(Episode(len(episodes), (float(xs[i]), float(ys[i]), yaw), (float(xs[j]), float(ys[j]))))
     if len(episodes) == count:
         return episodes
-    raise SceneGenerationError(f"found {len(episodes)} of {count} episodes >= {min_distance} m apart in {max_tries} tries")
+    raise SceneGenerationError(
+        f"found {len(episodes)} of {count} episodes >= {min_distance} m apart in {max_tries} tries"
+    )
 
 
 def episodes_to_json(episodes: Sequence[Episode], scene_id: str, scene_hash: str, params: dict) -> str:
@@ -101,7 +103,9 @@ def episodes_from_json(text: str, source: str = "episodes.json") -> tuple[dict, 
             for e in data["episodes"]
         ]
     except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
-        raise SuiteError(f"{source} is corrupt ({type(err).__name__}: {err}); rebuild with `scenebench suite build`") from None
+        raise SuiteError(
+            f"{source} is corrupt ({type(err).__name__}: {err}); rebuild with `scenebench suite build`"
+        ) from None
     for e in episodes:
         if len(e.start) != 3 or len(e.goal) != 2:
             raise SuiteError(f"{source}: episode {e.index} needs start [x, y, yaw] and goal [x, y]")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from metrics.errors import ScenebenchError
 
-__all__ = ["ScenegenError", "ConfigError", "SceneFormatError", "MapFormatError", "SceneGenerationError", "SuiteError"]
+__all__ = ["ConfigError", "MapFormatError", "SceneFormatError", "SceneGenerationError", "ScenegenError", "SuiteError"]
 
 
 class ScenegenError(ScenebenchError):

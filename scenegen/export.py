@@ -35,7 +35,9 @@ def export_scene(scene: Scene, folder: str | os.PathLike[str], resolution: float
         save_map(rasterize(scene, resolution), out, stem="map", resolution=resolution)
         write_urdf(scene, out)
     except OSError as err:
-        raise ScenegenError(f"cannot write scene folder {str(out)!r} ({err.strerror}); choose a writable --out") from None
+        raise ScenegenError(
+            f"cannot write scene folder {str(out)!r} ({err.strerror}); choose a writable --out"
+        ) from None
     return out
 
 
@@ -55,5 +57,7 @@ def load_scene(path: str | os.PathLike[str]) -> Scene:
     try:
         text = p.read_text()
     except OSError as err:
-        raise SceneFormatError(f"cannot read scene {str(p)!r} ({err.strerror}); give a scene folder or scene.json") from None
+        raise SceneFormatError(
+            f"cannot read scene {str(p)!r} ({err.strerror}); give a scene folder or scene.json"
+        ) from None
     return scene_from_json(text, source=str(p))

@@ -15,7 +15,7 @@ import numpy as np
 
 from scenegen.raster import DEFAULT_RESOLUTION
 
-__all__ = ["Navigability", "disc_kernel", "inflate", "clearance_m", "navigability"]
+__all__ = ["Navigability", "clearance_m", "disc_kernel", "inflate", "navigability"]
 
 
 def disc_kernel(radius_px: float) -> np.ndarray:

@@ -24,7 +24,7 @@ from shapely.geometry.base import BaseGeometry
 
 from scenegen.errors import SceneFormatError
 
-__all__ = ["SCENE_FORMAT_VERSION", "ObstacleKind", "Obstacle", "Scene", "scene_from_json", "scene_to_json"]
+__all__ = ["SCENE_FORMAT_VERSION", "Obstacle", "ObstacleKind", "Scene", "scene_from_json", "scene_to_json"]
 
 SCENE_FORMAT_VERSION = 1
 """Version of the ``scene.json`` layout; bump when a field changes meaning."""
@@ -119,7 +119,9 @@ class Obstacle:
         cx, cy = self.center
         c, s = math.cos(self.yaw), math.sin(self.yaw)
         hx, hy = self.size[0] / 2, self.size[1] / 2
-        return tuple((cx + c * dx - s * dy, cy + s * dx + c * dy) for dx, dy in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)))
+        return tuple(
+            (cx + c * dx - s * dy, cy + s * dx + c * dy) for dx, dy in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
+        )
 
     def to_dict(self) -> dict[str, Any]:
         """JSON form with only the fields this kind uses."""
@@ -245,12 +247,16 @@ def scene_from_json(text: str, source: str = "scene.json") -> Scene:
     try:
         data = json.loads(text)
     except json.JSONDecodeError as err:
-        raise SceneFormatError(f"{source} is not valid JSON ({err}); regenerate it with `scenebench generate`") from None
+        raise SceneFormatError(
+            f"{source} is not valid JSON ({err}); regenerate it with `scenebench generate`"
+        ) from None
     if not isinstance(data, dict):
         raise SceneFormatError(f"{source}: top level must be an object, got {type(data).__name__}")
     version = _field(data, "format_version", int, source)
     if version != SCENE_FORMAT_VERSION:
-        raise SceneFormatError(f"{source}: format_version {version} is not supported (this scenegen reads {SCENE_FORMAT_VERSION})")
+        raise SceneFormatError(
+            f"{source}: format_version {version} is not supported (this scenegen reads {SCENE_FORMAT_VERSION})"
+        )
     obstacles = _field(data, "obstacles", list, source)
     seed = data.get("seed")
     if seed is not None and not isinstance(seed, int):

@@ -134,15 +134,30 @@ def _paper12() -> SuiteSpec:
 
 
 PROCEDURAL_FAMILIES = (
-    "open-v0", "clutter-v0", "small-obstacles-v0", "rooms-v0", "corridors-v0", "maze-v0", "cellular-v0", "mixed-v0",
+    "open-v0",
+    "clutter-v0",
+    "small-obstacles-v0",
+    "rooms-v0",
+    "corridors-v0",
+    "maze-v0",
+    "cellular-v0",
+    "mixed-v0",
 )
 PROCEDURAL_LEVELS: dict[str, tuple[dict[str, Any], dict[str, Any], dict[str, Any]]] = {
     # easy, medium, hard overrides per family
     "open-v0": ({"n_obstacles": 2}, {"n_obstacles": 4}, {"n_obstacles": 7}),
     "clutter-v0": ({"density": 0.06}, {"density": 0.1}, {"density": 0.14}),
     "small-obstacles-v0": ({"n_posts": 20}, {"n_posts": 40}, {"n_posts": 70}),
-    "rooms-v0": ({"rows": 1, "cols": 2, "door_width": 1.0}, {"rows": 2, "cols": 2}, {"rows": 3, "cols": 3, "door_width": 0.7}),
-    "corridors-v0": ({"width": 0.8}, {"width": 0.6}, {"width": 0.45, "width_jitter": 0.1, "blocks_x": 4, "blocks_y": 4}),
+    "rooms-v0": (
+        {"rows": 1, "cols": 2, "door_width": 1.0},
+        {"rows": 2, "cols": 2},
+        {"rows": 3, "cols": 3, "door_width": 0.7},
+    ),
+    "corridors-v0": (
+        {"width": 0.8},
+        {"width": 0.6},
+        {"width": 0.45, "width_jitter": 0.1, "blocks_x": 4, "blocks_y": 4},
+    ),
     "maze-v0": ({"cells": 4}, {"cells": 6}, {"cells": 8}),
     "cellular-v0": ({"fill": 0.15}, {"fill": 0.2}, {"fill": 0.25}),
     "mixed-v0": ({"n_clutter": 4, "n_posts": 4}, {"n_clutter": 8, "n_posts": 8}, {"n_clutter": 12, "n_posts": 16}),
@@ -196,8 +211,13 @@ def build_scene(spec: SceneSpec, suite: SuiteSpec, out: Path) -> tuple[Scene, li
     grid = load_map(out / "map.yaml").grid
     params = {"robot_radius": suite.robot_radius, "margin": 0.05, "min_distance": 1.0, "rng": [spec.seed, 1]}
     episodes = sample_episodes(
-        grid, suite.episodes_per_scene, np.random.default_rng([spec.seed, 1]), height_m=scene.height_m,
-        robot_radius=suite.robot_radius, margin=0.05, min_distance=1.0,
+        grid,
+        suite.episodes_per_scene,
+        np.random.default_rng([spec.seed, 1]),
+        height_m=scene.height_m,
+        robot_radius=suite.robot_radius,
+        margin=0.05,
+        min_distance=1.0,
     )
     (out / "episodes.json").write_text(episodes_to_json(episodes, scene.id, scene.content_hash, params))
     return scene, episodes
@@ -320,13 +340,15 @@ def load_suite(name_or_path: str | os.PathLike[str], root: str | os.PathLike[str
         path = suite_dir(str(name_or_path), root)
     info_path = path / "suite.json"
     if not info_path.exists():
-        raise SuiteError(f"suite {str(name_or_path)!r} is not built at {str(path)!r}; run `scenebench suite build {name_or_path}`")
+        raise SuiteError(
+            f"suite {str(name_or_path)!r} is not built at {str(path)!r}; run `scenebench suite build {name_or_path}`"
+        )
     try:
         info = json.loads(info_path.read_text())
         specs = tuple(
             SceneSpec(s["id"], s["family"], s["overrides"], int(s["seed"]), s.get("split")) for s in info["scenes"]
         )
-        info["suite_hash"]  # noqa: B018 - presence check
+        info["suite_hash"]
     except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
         raise SuiteError(f"{str(info_path)!r} is corrupt ({type(err).__name__}: {err}); rebuild the suite") from None
     return Suite(str(info["name"]), path, info, tuple(SuiteScene(s, path / "scenes" / s.id) for s in specs))

@@ -73,11 +73,11 @@ def scene_urdf(scene: Scene, mesh_dir: str = "meshes") -> tuple[str, dict[str, b
     )
     text = (
         '<?xml version="1.0"?>\n'
-        f'<!-- scenebench scene {scene.id} ({scene.family}, seed {scene.seed}, hash {scene.content_hash}) -->\n'
+        f"<!-- scenebench scene {scene.id} ({scene.family}, seed {scene.seed}, hash {scene.content_hash}) -->\n"
         f'<robot name="scene_{scene.id}">\n{materials}'
         '  <link name="obstacles" concave="yes">\n'
         '    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>\n'
-        f'{"".join(elements)}'
+        f"{''.join(elements)}"
         "  </link>\n</robot>\n"
     )
     return text, meshes

@@ -83,10 +83,14 @@ def get_family(family_id: str) -> Family:
     """
     if family_id in _REGISTRY:
         return _REGISTRY[family_id]
-    versions = sorted((k for k in _REGISTRY if k.rsplit("-v", 1)[0] == family_id), key=lambda k: int(k.rsplit("-v", 1)[1]))
+    versions = sorted(
+        (k for k in _REGISTRY if k.rsplit("-v", 1)[0] == family_id), key=lambda k: int(k.rsplit("-v", 1)[1])
+    )
     if versions:
         return _REGISTRY[versions[-1]]
-    near = difflib.get_close_matches(family_id, list(_REGISTRY) + [k.rsplit("-v", 1)[0] for k in _REGISTRY], n=1, cutoff=0.4)
+    near = difflib.get_close_matches(
+        family_id, list(_REGISTRY) + [k.rsplit("-v", 1)[0] for k in _REGISTRY], n=1, cutoff=0.4
+    )
     hint = f"; did you mean {near[0]!r}?" if near else ""
     raise ConfigError(f"unknown scene family {family_id!r}{hint} (registered: {', '.join(family_ids())})")
 
@@ -174,7 +178,9 @@ def generate_scene(
     family = get_family(family_id)
     cfg = config if isinstance(config, FamilyConfig) else make_config(family.id, config)
     if not isinstance(cfg, family.config_type):
-        raise ConfigError(f"config of type {type(cfg).__name__} given for family {family.id}; use {family.config_type.__name__}")
+        raise ConfigError(
+            f"config of type {type(cfg).__name__} given for family {family.id}; use {family.config_type.__name__}"
+        )
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ConfigError(f"seed {seed!r} must be a non-negative integer")
     rng = np.random.default_rng(int(seed))

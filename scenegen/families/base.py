@@ -11,7 +11,7 @@ import shapely
 from scenegen.errors import ConfigError
 from scenegen.scene import Obstacle
 
-__all__ = ["FamilyConfig", "Layout", "boundary_walls", "check_range", "check_interval"]
+__all__ = ["FamilyConfig", "Layout", "boundary_walls", "check_interval", "check_range"]
 
 
 @dataclass(frozen=True)
@@ -129,7 +129,9 @@ class Layout:
         # Bounding boxes first: only obstacles whose boxes come within ``gap`` need an exact distance.
         xmin, ymin, xmax, ymax = geom.bounds
         b = self._bounds
-        near = np.flatnonzero((b[:, 0] < xmax + gap) & (b[:, 2] > xmin - gap) & (b[:, 1] < ymax + gap) & (b[:, 3] > ymin - gap))
+        near = np.flatnonzero(
+            (b[:, 0] < xmax + gap) & (b[:, 2] > xmin - gap) & (b[:, 1] < ymax + gap) & (b[:, 3] > ymin - gap)
+        )
         return not any(shapely.dwithin(self._geoms[i], geom, gap) for i in near)
 
     def _shrunk_inner(self, gap: float) -> shapely.Geometry:

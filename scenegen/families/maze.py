@@ -22,8 +22,14 @@ class MazeConfig(FamilyConfig):
     loop_share: float = 0.1
 
     def validate(self) -> None:
-        check_range(self, "cells", low=2, high=int((min(self.width_m, self.height_m) - self.wall_thickness)
-                                                   / (self.min_passage + self.wall_thickness)))
+        check_range(
+            self,
+            "cells",
+            low=2,
+            high=int(
+                (min(self.width_m, self.height_m) - self.wall_thickness) / (self.min_passage + self.wall_thickness)
+            ),
+        )
         check_range(self, "loop_share", low=0.0, high=1.0)
 
 
@@ -42,8 +48,11 @@ def carve(n: int, rng: np.random.Generator, loop_share: float) -> tuple[np.ndarr
     seen[stack[0]] = True
     while stack:
         r, c = stack[-1]
-        options = [(r + dr, c + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))
-                   if 0 <= r + dr < n and 0 <= c + dc < n and not seen[r + dr, c + dc]]
+        options = [
+            (r + dr, c + dc)
+            for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))
+            if 0 <= r + dr < n and 0 <= c + dc < n and not seen[r + dr, c + dc]
+        ]
         if not options:
             stack.pop()
             continue
@@ -56,7 +65,7 @@ def carve(n: int, rng: np.random.Generator, loop_share: float) -> tuple[np.ndarr
         stack.append((nr, nc))
     interior = [("e", r, c) for r in range(n) for c in range(n - 1) if east[r, c]]
     interior += [("n", r, c) for r in range(n - 1) for c in range(n) if north[r, c]]
-    for i in rng.permutation(len(interior))[: int(round(loop_share * len(interior)))]:
+    for i in rng.permutation(len(interior))[: round(loop_share * len(interior))]:
         kind, r, c = interior[i]
         (east if kind == "e" else north)[r, c] = False
     return east, north

@@ -63,16 +63,28 @@ def build_mixed(cfg: MixedConfig, rng: np.random.Generator) -> list[Obstacle]:
         door = float(rng.uniform(along_lo + cfg.door_width, along_hi - cfg.door_width))
         for a, b in ((along_lo, door - cfg.door_width / 2), (door + cfg.door_width / 2, along_hi)):
             mid, length = (a + b) / 2, b - a
-            center, size = ((at, mid), (cfg.wall_thickness, length)) if vertical else ((mid, at), (length, cfg.wall_thickness))
+            center, size = (
+                ((at, mid), (cfg.wall_thickness, length)) if vertical else ((mid, at), (length, cfg.wall_thickness))
+            )
             layout.add(Obstacle.box(center, size, 0.0, cfg.height, "wall"))
-    clutter = ClutterConfig(height=cfg.height, robot_radius=cfg.robot_radius, wall_thickness=cfg.wall_thickness,
-                            width_m=cfg.width_m, height_m=cfg.height_m, walls=cfg.walls)
+    clutter = ClutterConfig(
+        height=cfg.height,
+        robot_radius=cfg.robot_radius,
+        wall_thickness=cfg.wall_thickness,
+        width_m=cfg.width_m,
+        height_m=cfg.height_m,
+        walls=cfg.walls,
+    )
     for count, make in (
-        (cfg.n_polygons, lambda: random_polygon(layout.random_point(rng), float(rng.uniform(*cfg.polygon_radius)),
-                                                rng, cfg.height)),
+        (
+            cfg.n_polygons,
+            lambda: random_polygon(layout.random_point(rng), float(rng.uniform(*cfg.polygon_radius)), rng, cfg.height),
+        ),
         (cfg.n_clutter, lambda: random_obstacle(clutter, layout, rng)),
-        (cfg.n_posts, lambda: Obstacle.cylinder(layout.random_point(rng), float(rng.uniform(0.025, 0.075)),
-                                                cfg.height, "post")),
+        (
+            cfg.n_posts,
+            lambda: Obstacle.cylinder(layout.random_point(rng), float(rng.uniform(0.025, 0.075)), cfg.height, "post"),
+        ),
     ):
         placed = 0
         for _ in range(count * 50):

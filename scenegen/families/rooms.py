@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -79,11 +80,11 @@ def build_rooms(cfg: RoomsConfig, rng: np.random.Generator) -> list[Obstacle]:
     xs = [xmin, *_cuts(xmin, xmax, cfg.cols, cfg.jitter, rng), xmax]
     ys = [ymin, *_cuts(ymin, ymax, cfg.rows, cfg.jitter, rng), ymax]
     for x in xs[1:-1]:
-        for y0, y1 in zip(ys[:-1], ys[1:], strict=True):
+        for y0, y1 in itertools.pairwise(ys):
             for wall in _wall_with_door(x, y0, y1, True, cfg, rng):
                 layout.add(wall)
     for y in ys[1:-1]:
-        for x0, x1 in zip(xs[:-1], xs[1:], strict=True):
+        for x0, x1 in itertools.pairwise(xs):
             for wall in _wall_with_door(y, x0, x1, False, cfg, rng):
                 layout.add(wall)
     placed = 0

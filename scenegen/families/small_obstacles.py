@@ -46,8 +46,12 @@ def build_small_obstacles(cfg: SmallObstaclesConfig, rng: np.random.Generator) -
     for _ in range(cfg.n_boxes * 50):
         if placed >= cfg.n_boxes:
             break
-        box = Obstacle.box(layout.random_point(rng), tuple(rng.uniform(*cfg.box_size, size=2)),
-                           float(rng.uniform(0, math.pi)), cfg.height)
+        box = Obstacle.box(
+            layout.random_point(rng),
+            tuple(rng.uniform(*cfg.box_size, size=2)),
+            float(rng.uniform(0, math.pi)),
+            cfg.height,
+        )
         placed += layout.try_add(box, cfg.min_gap)
     placed = 0
     for _ in range(cfg.n_posts * 50):

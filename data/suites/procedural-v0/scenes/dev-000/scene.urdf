@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<!-- scenebench scene dev-000 (open-v0, seed 10000, hash 07b143aad7a7aa3c) -->
+<robot name="scene_dev-000">
+  <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
+  <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
+  <material name="cylinder"><color rgba="0.3 0.55 0.8 1"/></material>
+  <material name="post"><color rgba="0.85 0.2 0.2 1"/></material>
+  <material name="polygon"><color rgba="0.4 0.7 0.4 1"/></material>
+  <link name="obstacles" concave="yes">
+    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+    <visual name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="box_004"><origin xyz="2.216029 1.765092 0.25" rpy="0 0 1.80414"/><geometry><box size="0.661683 0.596589 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_004"><origin xyz="2.216029 1.765092 0.25" rpy="0 0 1.80414"/><geometry><box size="0.661683 0.596589 0.5"/></geometry></collision>
+    <visual name="box_005"><origin xyz="7.548528 2.265645 0.25" rpy="0 0 1.355676"/><geometry><box size="0.850424 0.584831 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_005"><origin xyz="7.548528 2.265645 0.25" rpy="0 0 1.355676"/><geometry><box size="0.850424 0.584831 0.5"/></geometry></collision>
+  </link>
+</robot>

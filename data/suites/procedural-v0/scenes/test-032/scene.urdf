@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<!-- scenebench scene test-032 (open-v0, seed 20032, hash 6115f0b643c569f4) -->
+<robot name="scene_test-032">
+  <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
+  <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
+  <material name="cylinder"><color rgba="0.3 0.55 0.8 1"/></material>
+  <material name="post"><color rgba="0.85 0.2 0.2 1"/></material>
+  <material name="polygon"><color rgba="0.4 0.7 0.4 1"/></material>
+  <link name="obstacles" concave="yes">
+    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+    <visual name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="box_004"><origin xyz="8.270421 3.981965 0.25" rpy="0 0 3.037567"/><geometry><box size="0.343548 0.672647 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_004"><origin xyz="8.270421 3.981965 0.25" rpy="0 0 3.037567"/><geometry><box size="0.343548 0.672647 0.5"/></geometry></collision>
+    <visual name="box_005"><origin xyz="6.346907 7.950964 0.25" rpy="0 0 2.173472"/><geometry><box size="0.98896 0.476964 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_005"><origin xyz="6.346907 7.950964 0.25" rpy="0 0 2.173472"/><geometry><box size="0.98896 0.476964 0.5"/></geometry></collision>
+    <visual name="box_006"><origin xyz="6.495234 2.961733 0.25" rpy="0 0 0.939982"/><geometry><box size="0.491331 0.973666 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_006"><origin xyz="6.495234 2.961733 0.25" rpy="0 0 0.939982"/><geometry><box size="0.491331 0.973666 0.5"/></geometry></collision>
+    <visual name="box_007"><origin xyz="3.58629 5.10066 0.25" rpy="0 0 1.684739"/><geometry><box size="0.813092 0.861369 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_007"><origin xyz="3.58629 5.10066 0.25" rpy="0 0 1.684739"/><geometry><box size="0.813092 0.861369 0.5"/></geometry></collision>
+  </link>
+</robot>

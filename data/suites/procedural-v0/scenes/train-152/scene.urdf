@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<!-- scenebench scene train-152 (open-v0, seed 152, hash de4cf0deb933063f) -->
+<robot name="scene_train-152">
+  <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
+  <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
+  <material name="cylinder"><color rgba="0.3 0.55 0.8 1"/></material>
+  <material name="post"><color rgba="0.85 0.2 0.2 1"/></material>
+  <material name="polygon"><color rgba="0.4 0.7 0.4 1"/></material>
+  <link name="obstacles" concave="yes">
+    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+    <visual name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="box_004"><origin xyz="5.378272 5.412292 0.25" rpy="0 0 0.155358"/><geometry><box size="0.452973 0.482409 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_004"><origin xyz="5.378272 5.412292 0.25" rpy="0 0 0.155358"/><geometry><box size="0.452973 0.482409 0.5"/></geometry></collision>
+    <visual name="box_005"><origin xyz="3.2926 6.525477 0.25" rpy="0 0 1.169498"/><geometry><box size="0.852338 0.938636 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_005"><origin xyz="3.2926 6.525477 0.25" rpy="0 0 1.169498"/><geometry><box size="0.852338 0.938636 0.5"/></geometry></collision>
+    <visual name="box_006"><origin xyz="4.885269 3.800262 0.25" rpy="0 0 0.354112"/><geometry><box size="0.838078 0.383446 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_006"><origin xyz="4.885269 3.800262 0.25" rpy="0 0 0.354112"/><geometry><box size="0.838078 0.383446 0.5"/></geometry></collision>
+    <visual name="box_007"><origin xyz="3.628999 1.545903 0.25" rpy="0 0 0.555986"/><geometry><box size="0.495199 0.587897 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_007"><origin xyz="3.628999 1.545903 0.25" rpy="0 0 0.555986"/><geometry><box size="0.495199 0.587897 0.5"/></geometry></collision>
+  </link>
+</robot>

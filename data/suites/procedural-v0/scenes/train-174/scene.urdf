@@ -1,0 +1,76 @@
+<?xml version="1.0"?>
+<!-- scenebench scene train-174 (cellular-v0, seed 174, hash 3b72b62cdafa8032) -->
+<robot name="scene_train-174">
+  <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
+  <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
+  <material name="cylinder"><color rgba="0.3 0.55 0.8 1"/></material>
+  <material name="post"><color rgba="0.85 0.2 0.2 1"/></material>
+  <material name="polygon"><color rgba="0.4 0.7 0.4 1"/></material>
+  <link name="obstacles" concave="yes">
+    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+    <visual name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_001"><origin xyz="5 9.95 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
+    <visual name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
+    <collision name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
+    <visual name="box_004"><origin xyz="4.25 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_004"><origin xyz="4.25 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_005"><origin xyz="4 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_005"><origin xyz="4 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_006"><origin xyz="1.5 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_006"><origin xyz="1.5 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_007"><origin xyz="1.75 6.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_007"><origin xyz="1.75 6.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_008"><origin xyz="5.75 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_008"><origin xyz="5.75 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_009"><origin xyz="1.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_009"><origin xyz="1.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_010"><origin xyz="6.125 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_010"><origin xyz="6.125 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_011"><origin xyz="1.375 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_011"><origin xyz="1.375 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_012"><origin xyz="1.875 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_012"><origin xyz="1.875 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_013"><origin xyz="6 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_013"><origin xyz="6 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_014"><origin xyz="1.625 4.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_014"><origin xyz="1.625 4.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_015"><origin xyz="6.125 4.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_015"><origin xyz="6.125 4.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_016"><origin xyz="5.125 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_016"><origin xyz="5.125 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_017"><origin xyz="5.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_017"><origin xyz="5.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_018"><origin xyz="1.875 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_018"><origin xyz="1.875 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_019"><origin xyz="4 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_019"><origin xyz="4 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_020"><origin xyz="1.625 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_020"><origin xyz="1.625 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_021"><origin xyz="3.875 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_021"><origin xyz="3.875 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_022"><origin xyz="7.25 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_022"><origin xyz="7.25 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_023"><origin xyz="0.875 1.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_023"><origin xyz="0.875 1.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_024"><origin xyz="7.125 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_024"><origin xyz="7.125 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_025"><origin xyz="9.25 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_025"><origin xyz="9.25 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
+    <visual name="box_026"><origin xyz="1.125 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_026"><origin xyz="1.125 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_027"><origin xyz="1.25 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_027"><origin xyz="1.25 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_028"><origin xyz="9.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_028"><origin xyz="9.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_029"><origin xyz="1.375 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_029"><origin xyz="1.375 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_030"><origin xyz="6.375 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_030"><origin xyz="6.375 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_031"><origin xyz="6.625 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_031"><origin xyz="6.625 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+  </link>
+</robot>

@@ -1,0 +1,64 @@
+"""The ``scenebench`` command: gathers each package's ``cli.register`` into one parser.
+
+It sits outside the four packages because it is the one place that imports all of them; every subcommand is a
+thin layer over a public function, and any :class:`ScenebenchError` becomes one line on stderr with exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from metrics.errors import ScenebenchError
+from scenegen import cli as scenegen_cli
+from scenegen.suites import build_suite
+
+__all__ = ["build_parser", "main", "run_demo"]
+
+DEFAULT_SUITE = "paper12-v0"
+
+
+def run_demo(out: Path, suite: str = DEFAULT_SUITE) -> Path:
+    """The main job on its defaults: builds the default suite under ``out/suites`` and prints its summary."""
+    folder = build_suite(suite, out / "suites")
+    scenegen_cli.print_suite_summary(str(folder))
+    return folder
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    folder = run_demo(Path(args.out), args.suite)
+    print(f"\nscenes, maps, URDFs and episodes of {args.suite} are in {folder}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full ``scenebench`` argument parser."""
+    parser = argparse.ArgumentParser(
+        prog="scenebench", description="Scene-similarity benchmark for robot navigation (Lian & Zhang)."
+    )
+    sub = parser.add_subparsers(dest="command", required=True)
+    demo = sub.add_parser("demo", help="run the main job on its embedded defaults")
+    demo.add_argument("--out", default="runs/demo", help="output folder (default: runs/demo)")
+    demo.add_argument("--suite", default=DEFAULT_SUITE, help=f"suite to build (default: {DEFAULT_SUITE})")
+    demo.set_defaults(func=_cmd_demo)
+    scenegen_cli.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the console script; returns the exit code."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except ScenebenchError as err:
+        print(f"scenebench: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("scenebench: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
