@@ -7,7 +7,7 @@ The CLI turns any ``ScenebenchError`` into one line on stderr and exit code 2.
 
 from __future__ import annotations
 
-__all__ = ["ScenebenchError", "MetricsError"]
+__all__ = ["MetricsError", "ScenebenchError"]
 
 
 class ScenebenchError(Exception):
