@@ -14,6 +14,7 @@ from scenegen.export import export_scene, load_scene
 from scenegen.families import family_ids, generate_scene, get_family
 from scenegen.mapio import load_map
 from scenegen.raster import rasterize
+from scenegen.render import write_montage
 from scenegen.suites import SUITES, build_suite, get_suite_spec, load_suite, suite_dir, summarize_scene
 
 __all__ = ["generate_scenes", "parse_overrides", "register"]
@@ -71,6 +72,11 @@ def _cmd_suite_list(args: argparse.Namespace) -> int:
 
 def _cmd_suite_show(args: argparse.Namespace) -> int:
     print_suite_summary(args.name, args.root)
+    if args.png:
+        suite = load_suite(args.name, args.root)
+        entries = suite.scenes[: args.limit]
+        write_montage(args.png, [e.map().grid for e in entries], [f"{e.id} {e.spec.family}" for e in entries])
+        print(f"wrote {args.png}")
     return 0
 
 
@@ -136,6 +142,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     show = suite.add_parser("show", help="summarise a built suite")
     show.add_argument("name", help="suite name or folder")
     show.add_argument("--root", default=None)
+    show.add_argument("--png", default=None, help="also write a picture of the scenes' maps to this PNG")
+    show.add_argument("--limit", type=int, default=24, help="scenes in the picture (default 24)")
     show.set_defaults(func=_cmd_suite_show)
 
     scene = sub.add_parser("scene", help="inspect scenes").add_subparsers(dest="scene_cmd", required=True)

@@ -114,7 +114,7 @@ def _paper12() -> SuiteSpec:
         ("c", "rooms-v0", {"rows": 2, "cols": 2, "n_furniture": 4}),
         ("d", "maze-v0", {"cells": 5}),
         ("e", "corridors-v0", {"width": 0.45, "width_jitter": 0.1}),
-        ("f", "cellular-v0", {"fill": 0.2}),
+        ("f", "cellular-v0", {"fill": 0.3}),
         ("g", "clutter-v0", {"density": 0.14, "rotated_share": 0.6}),
         ("h", "small-obstacles-v0", {"n_posts": 50, "n_boxes": 2}),
         ("i", "rooms-v0", {"rows": 2, "cols": 3, "n_furniture": 6}),
@@ -159,7 +159,7 @@ PROCEDURAL_LEVELS: dict[str, tuple[dict[str, Any], dict[str, Any], dict[str, Any
         {"width": 0.45, "width_jitter": 0.1, "blocks_x": 4, "blocks_y": 4},
     ),
     "maze-v0": ({"cells": 4}, {"cells": 6}, {"cells": 8}),
-    "cellular-v0": ({"fill": 0.15}, {"fill": 0.2}, {"fill": 0.25}),
+    "cellular-v0": ({"fill": 0.25}, {"fill": 0.3}, {"fill": 0.35}),
     "mixed-v0": ({"n_clutter": 4, "n_posts": 4}, {"n_clutter": 8, "n_posts": 8}, {"n_clutter": 12, "n_posts": 16}),
 }
 PROCEDURAL_SPLITS = {"train": (0, 200), "dev": (10_000, 10_050), "test": (20_000, 20_050)}

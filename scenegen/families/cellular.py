@@ -27,7 +27,7 @@ class CellularConfig(FamilyConfig):
     """
 
     cell_size: float = 0.25
-    fill: float = 0.2
+    fill: float = 0.3
     smoothing: int = 4
     border: float = 0.4
     min_free_share: float = 0.85

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- scenebench scene train-054 (cellular-v0, seed 54, hash eb93c0d7035b1d42) -->
+<!-- scenebench scene train-054 (cellular-v0, seed 54, hash 96ab935c18b480ce) -->
 <robot name="scene_train-054">
   <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
   <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
@@ -16,45 +16,151 @@
     <collision name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
     <visual name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
     <collision name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
-    <visual name="box_004"><origin xyz="8 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_004"><origin xyz="8 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_005"><origin xyz="9.25 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_005"><origin xyz="9.25 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_006"><origin xyz="8.125 9 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_006"><origin xyz="8.125 9 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_007"><origin xyz="9.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_007"><origin xyz="9.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_008"><origin xyz="8.375 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_008"><origin xyz="8.375 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_009"><origin xyz="8.75 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_009"><origin xyz="8.75 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_010"><origin xyz="4.5 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_010"><origin xyz="4.5 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_011"><origin xyz="8.625 8 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_011"><origin xyz="8.625 8 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_012"><origin xyz="4.375 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_012"><origin xyz="4.375 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_013"><origin xyz="8.375 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_013"><origin xyz="8.375 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_014"><origin xyz="7.625 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_014"><origin xyz="7.625 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_015"><origin xyz="7.375 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_015"><origin xyz="7.375 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_016"><origin xyz="2.625 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_016"><origin xyz="2.625 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_017"><origin xyz="2.375 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_017"><origin xyz="2.375 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_018"><origin xyz="4.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_018"><origin xyz="4.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_019"><origin xyz="4.625 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_019"><origin xyz="4.625 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_020"><origin xyz="7.125 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_020"><origin xyz="7.125 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_021"><origin xyz="7.375 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_021"><origin xyz="7.375 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_022"><origin xyz="5.375 2 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_022"><origin xyz="5.375 2 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_023"><origin xyz="5.625 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_023"><origin xyz="5.625 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_004"><origin xyz="5.125 9.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_004"><origin xyz="5.125 9.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_005"><origin xyz="8 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_005"><origin xyz="8 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_006"><origin xyz="9.125 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_006"><origin xyz="9.125 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_007"><origin xyz="4.875 9 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_007"><origin xyz="4.875 9 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_008"><origin xyz="7 9 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_008"><origin xyz="7 9 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
+    <visual name="box_009"><origin xyz="8.125 9 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_009"><origin xyz="8.125 9 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_010"><origin xyz="9.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_010"><origin xyz="9.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_011"><origin xyz="6.625 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_011"><origin xyz="6.625 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_012"><origin xyz="7.375 8.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_012"><origin xyz="7.375 8.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_013"><origin xyz="8.375 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_013"><origin xyz="8.375 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_014"><origin xyz="7.125 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_014"><origin xyz="7.125 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_015"><origin xyz="7.625 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_015"><origin xyz="7.625 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_016"><origin xyz="2.875 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_016"><origin xyz="2.875 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_017"><origin xyz="8.75 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_017"><origin xyz="8.75 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_018"><origin xyz="2.625 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_018"><origin xyz="2.625 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_019"><origin xyz="4.5 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_019"><origin xyz="4.5 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry></collision>
+    <visual name="box_020"><origin xyz="8.5 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_020"><origin xyz="8.5 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
+    <visual name="box_021"><origin xyz="3.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_021"><origin xyz="3.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry></collision>
+    <visual name="box_022"><origin xyz="4.125 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_022"><origin xyz="4.125 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_023"><origin xyz="6.875 7.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_023"><origin xyz="6.875 7.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_024"><origin xyz="8 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_024"><origin xyz="8 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry></collision>
+    <visual name="box_025"><origin xyz="3.875 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_025"><origin xyz="3.875 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_026"><origin xyz="6.625 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_026"><origin xyz="6.625 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_027"><origin xyz="7.125 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_027"><origin xyz="7.125 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_028"><origin xyz="7.625 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_028"><origin xyz="7.625 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_029"><origin xyz="3.5 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_029"><origin xyz="3.5 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_030"><origin xyz="4.875 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_030"><origin xyz="4.875 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_031"><origin xyz="7.375 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_031"><origin xyz="7.375 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_032"><origin xyz="4.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_032"><origin xyz="4.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_033"><origin xyz="7.875 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_033"><origin xyz="7.875 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_034"><origin xyz="9.125 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_034"><origin xyz="9.125 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_035"><origin xyz="2.625 6.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_035"><origin xyz="2.625 6.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_036"><origin xyz="8.875 6.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_036"><origin xyz="8.875 6.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_037"><origin xyz="2.5 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_037"><origin xyz="2.5 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_038"><origin xyz="5.875 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_038"><origin xyz="5.875 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_039"><origin xyz="7.25 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_039"><origin xyz="7.25 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
+    <visual name="box_040"><origin xyz="3.375 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_040"><origin xyz="3.375 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_041"><origin xyz="5.375 5.5 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_041"><origin xyz="5.375 5.5 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry></collision>
+    <visual name="box_042"><origin xyz="8.125 5.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_042"><origin xyz="8.125 5.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_043"><origin xyz="3.25 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_043"><origin xyz="3.25 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_044"><origin xyz="4.875 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_044"><origin xyz="4.875 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_045"><origin xyz="7.5 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_045"><origin xyz="7.5 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
+    <visual name="box_046"><origin xyz="8.375 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_046"><origin xyz="8.375 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_047"><origin xyz="3.375 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_047"><origin xyz="3.375 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_048"><origin xyz="5.125 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_048"><origin xyz="5.125 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_049"><origin xyz="8.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_049"><origin xyz="8.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_050"><origin xyz="8.375 4.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_050"><origin xyz="8.375 4.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_051"><origin xyz="1.625 4.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_051"><origin xyz="1.625 4.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_052"><origin xyz="1.875 4.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_052"><origin xyz="1.875 4.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_053"><origin xyz="2.625 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_053"><origin xyz="2.625 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_054"><origin xyz="7.875 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_054"><origin xyz="7.875 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry></collision>
+    <visual name="box_055"><origin xyz="2.25 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_055"><origin xyz="2.25 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_056"><origin xyz="5.5 4 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_056"><origin xyz="5.5 4 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
+    <visual name="box_057"><origin xyz="7.375 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_057"><origin xyz="7.375 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_058"><origin xyz="2.375 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_058"><origin xyz="2.375 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_059"><origin xyz="4.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_059"><origin xyz="4.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_060"><origin xyz="5.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_060"><origin xyz="5.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_061"><origin xyz="6.625 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_061"><origin xyz="6.625 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_062"><origin xyz="4.75 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_062"><origin xyz="4.75 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_063"><origin xyz="6.875 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_063"><origin xyz="6.875 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_064"><origin xyz="7.625 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_064"><origin xyz="7.625 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_065"><origin xyz="7.125 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_065"><origin xyz="7.125 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_066"><origin xyz="7.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_066"><origin xyz="7.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_067"><origin xyz="1.125 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_067"><origin xyz="1.125 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_068"><origin xyz="6.875 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_068"><origin xyz="6.875 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_069"><origin xyz="1.75 2.5 0.25" rpy="0 0 0"/><geometry><box size="1 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_069"><origin xyz="1.75 2.5 0.25" rpy="0 0 0"/><geometry><box size="1 0.5 0.5"/></geometry></collision>
+    <visual name="box_070"><origin xyz="3.5 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_070"><origin xyz="3.5 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
+    <visual name="box_071"><origin xyz="3.875 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_071"><origin xyz="3.875 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_072"><origin xyz="0.875 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_072"><origin xyz="0.875 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_073"><origin xyz="1.375 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_073"><origin xyz="1.375 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_074"><origin xyz="5.375 2 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_074"><origin xyz="5.375 2 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_075"><origin xyz="3.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_075"><origin xyz="3.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_076"><origin xyz="5.625 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_076"><origin xyz="5.625 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
   </link>
 </robot>
