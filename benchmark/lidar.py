@@ -1,0 +1,92 @@
+"""2D LiDAR by PyBullet's ``rayTestBatch``: numpy arrays in and out, no per-beam Python loop."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from operator import itemgetter
+
+import numpy as np
+import pybullet
+
+from benchmark.errors import WorldError
+
+__all__ = ["Lidar", "LidarConfig"]
+
+
+@dataclass(frozen=True)
+class LidarConfig:
+    """A planar LiDAR (DESIGN.md section 3; Table II varies beams and FoV).
+
+    Attributes:
+        beams: Number of beams.
+        fov_deg: Field of view, degrees, centred on the robot's forward axis. 360 gives beams at
+            0, 360/N, ... (no duplicate at 360); a smaller FoV spans [-fov/2, fov/2] inclusive.
+        range_max: Maximum range, m; a beam with no return reports ``range_max``.
+        noise_std: Standard deviation of Gaussian range noise, m (0 = noiseless); drawn from the world's
+            seeded generator and clipped to [0, range_max].
+    """
+
+    beams: int = 360
+    fov_deg: float = 360.0
+    range_max: float = 3.5
+    noise_std: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.beams, int) and 1 <= self.beams <= 16384):
+            raise WorldError(f"LiDAR beams {self.beams!r} must be an integer in [1, 16384]")
+        if not 0 < self.fov_deg <= 360:
+            raise WorldError(f"LiDAR fov_deg {self.fov_deg!r} must be in (0, 360]")
+        if not self.range_max > 0:
+            raise WorldError(f"LiDAR range_max {self.range_max!r} must be positive (metres)")
+        if not self.noise_std >= 0:
+            raise WorldError(f"LiDAR noise_std {self.noise_std!r} must be >= 0 (metres)")
+
+    def angles(self) -> np.ndarray:
+        """(beams,) float32 beam angles, rad, counter-clockwise from forward."""
+        if self.fov_deg >= 360:
+            angles = np.arange(self.beams) * (2 * math.pi / self.beams)
+            angles = np.where(angles > math.pi, angles - 2 * math.pi, angles)
+        elif self.beams == 1:
+            angles = np.zeros(1)
+        else:
+            half = math.radians(self.fov_deg) / 2
+            angles = np.linspace(-half, half, self.beams)
+        return angles.astype(np.float32)
+
+
+class Lidar:
+    """Casts a LiDAR's rays in one PyBullet client.
+
+    Rays start ``start_offset`` m from the scan centre (0: at the centre; the world keeps its robot out of the
+    rays' collision mask) and the range reported is measured from the centre.
+    """
+
+    def __init__(self, config: LidarConfig, client: int, start_offset: float = 0.0) -> None:
+        self.config = config
+        self.angles = config.angles()
+        self._client = client
+        self._offset = float(start_offset)
+        self._cos = np.cos(self.angles.astype(np.float64))
+        self._sin = np.sin(self.angles.astype(np.float64))
+        self._fraction = itemgetter(2)
+
+    def scan(self, x: float, y: float, yaw: float, z: float, rng: np.random.Generator | None = None) -> np.ndarray:
+        """Ranges from a pose (x, y m; yaw rad) at height z m: (beams,) float32, metres."""
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx = c * self._cos - s * self._sin
+        dy = s * self._cos + c * self._sin
+        reach = self.config.range_max - self._offset
+        start = np.empty((len(dx), 3))
+        start[:, 0], start[:, 1], start[:, 2] = x + self._offset * dx, y + self._offset * dy, z
+        end = start.copy()
+        end[:, 0] += reach * dx
+        end[:, 1] += reach * dy
+        hits = pybullet.rayTestBatch(start, end, numThreads=1, physicsClientId=self._client)
+        fraction = np.fromiter(map(self._fraction, hits), dtype=np.float64, count=len(hits))
+        ranges = self._offset + fraction * reach
+        if self.config.noise_std > 0 and rng is not None:
+            # Beams without a return keep reporting range_max: noise models the range of a real echo.
+            noisy = np.clip(ranges + rng.normal(0.0, self.config.noise_std, ranges.shape), 0.0, self.config.range_max)
+            ranges = np.where(fraction < 1.0, noisy, ranges)
+        return ranges.astype(np.float32)
