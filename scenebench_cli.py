@@ -44,6 +44,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--suite", default=DEFAULT_SUITE, help=f"suite to build (default: {DEFAULT_SUITE})")
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
+    scenegen_cli.register_similarity(sub)
     return parser
 
 

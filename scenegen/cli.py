@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import time
 from pathlib import Path
 from typing import Any
 
 from tqdm import tqdm
 
 from scenegen.errors import ConfigError
-from scenegen.export import export_scene, load_scene
+from scenegen.export import export_scene, load_grid, load_scene
 from scenegen.families import family_ids, generate_scene, get_family
 from scenegen.mapio import load_map
 from scenegen.raster import rasterize
@@ -151,3 +152,106 @@ def register(sub: argparse._SubParsersAction) -> None:
     sshow.add_argument("path")
     sshow.add_argument("--json", action="store_true", help="print one JSON object")
     sshow.set_defaults(func=_cmd_scene_show)
+
+
+# -- similarity (lives here because it reads maps with scenegen's loaders; the numerics are metrics') ----------
+def _cmd_similarity_global(args: argparse.Namespace) -> int:
+    from metrics.similarity import ss_global
+
+    train, test = load_grid(args.train), load_grid(args.test)
+    start = time.perf_counter()
+    result = ss_global(
+        train,
+        test,
+        window=args.window,
+        stride=args.stride,
+        angles=range(args.angle_step, 361, args.angle_step),
+        method=args.method,
+    )
+    out = {
+        "ss_global": result.score,
+        "n_windows": result.n_templates,
+        "n_constant": result.n_constant,
+        "seconds": round(time.perf_counter() - start, 4),
+    }
+    _print_result(out, args.json)
+    return 0
+
+
+def _cmd_similarity_local(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from metrics.errors import MetricsError
+    from metrics.similarity import global_obstacle_map, ss_score, visit_weights
+
+    grid = load_grid(args.train_map)
+    maps = _load_array(args.local_maps, key="maps")
+    if maps.ndim != 3:
+        raise MetricsError(f"{args.local_maps}: 'maps' must have shape (N, 60, 60), got {maps.shape}")
+    weights = None
+    if args.weights is not None:
+        if args.n_max is None:
+            raise MetricsError("--weights needs --n-max (the visit count at which the weight saturates, Eq. 13)")
+        weights = visit_weights(_load_array(args.weights), args.n_max)
+    elif args.n_max is not None:
+        raise MetricsError("--n-max is given without --weights COUNTS.npy")
+    start = time.perf_counter()
+    result = ss_score(global_obstacle_map(grid, style=args.style), np.asarray(maps), weights, method=args.method)
+    out = {
+        "ss": result.score,
+        "n_maps": result.n_templates,
+        "n_constant": result.n_constant,
+        "weighted": result.weighted,
+        "seconds": round(time.perf_counter() - start, 4),
+    }
+    _print_result(out, args.json)
+    return 0
+
+
+def _load_array(path: str, key: str | None = None):
+    """The array in a .npy file, or the array ``key`` of a .npz file."""
+    import numpy as np
+
+    from metrics.errors import MetricsError
+
+    try:
+        with open(path, "rb") as fh:
+            data = np.load(fh, allow_pickle=False)
+            is_archive = hasattr(data, "files")
+            value = data[key] if is_archive and key in data.files else data
+    except (OSError, ValueError, EOFError) as err:
+        raise MetricsError(f"cannot read {path} ({type(err).__name__}: {err}); give a NumPy .npy/.npz file") from None
+    if key is not None and not (is_archive and key in data.files):
+        raise MetricsError(f"{path} must be an .npz holding an array named {key!r} (np.savez(path, {key}=array))")
+    if key is None and is_archive:
+        raise MetricsError(f"{path} is an .npz archive; give a .npy file holding one array")
+    return value
+
+
+def _print_result(out: dict[str, Any], as_json: bool) -> None:
+    print(json.dumps(out) if as_json else "\n".join(f"{k:12s} {v}" for k, v in out.items()))
+
+
+def register_similarity(sub: argparse._SubParsersAction) -> None:
+    """Adds ``similarity global|local``."""
+    sim = sub.add_parser("similarity", help="SS_global and SS_local (paper Sec. V)").add_subparsers(
+        dest="similarity_cmd", required=True
+    )
+    glob = sim.add_parser("global", help="SS_global of TEST against TRAIN (Eqs. 16-17)")
+    glob.add_argument("train", help="training map: map_server YAML, PNG/PGM, scene folder or scene.json")
+    glob.add_argument("test", help="test map, same forms")
+    glob.add_argument("--window", type=int, default=60, help="window side, px (default 60)")
+    glob.add_argument("--stride", type=int, default=20, help="window stride, px (default 20)")
+    glob.add_argument("--angle-step", type=int, default=10, help="rotation step, degrees (default 10)")
+    glob.add_argument("--method", choices=("fast", "reference"), default="fast")
+    glob.add_argument("--json", action="store_true", help="print one JSON object")
+    glob.set_defaults(func=_cmd_similarity_global)
+    loc = sim.add_parser("local", help="SS of local obstacle maps against a training map (Eq. 14)")
+    loc.add_argument("train_map", help="training scene's occupancy map (YAML, PNG/PGM, scene folder or JSON)")
+    loc.add_argument("local_maps", help=".npz with an array 'maps' of shape (N, 60, 60), 1 = obstacle")
+    loc.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
+    loc.add_argument("--weights", default=None, help="visit counts COUNTS.npy of the training map's shape (Eq. 13)")
+    loc.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13")
+    loc.add_argument("--method", choices=("fast", "reference"), default="fast")
+    loc.add_argument("--json", action="store_true", help="print one JSON object")
+    loc.set_defaults(func=_cmd_similarity_local)

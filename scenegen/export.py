@@ -5,13 +5,15 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import numpy as np
+
 from scenegen.errors import SceneFormatError, ScenegenError
-from scenegen.mapio import save_map
+from scenegen.mapio import load_map, save_map
 from scenegen.raster import DEFAULT_RESOLUTION, rasterize
 from scenegen.scene import Scene, scene_from_json, scene_to_json
 from scenegen.urdf import write_urdf
 
-__all__ = ["export_scene", "load_scene", "scene_json_path"]
+__all__ = ["export_scene", "load_grid", "load_scene", "scene_json_path"]
 
 
 def export_scene(scene: Scene, folder: str | os.PathLike[str], resolution: float = DEFAULT_RESOLUTION) -> Path:
@@ -61,3 +63,12 @@ def load_scene(path: str | os.PathLike[str]) -> Scene:
             f"cannot read scene {str(p)!r} ({err.strerror}); give a scene folder or scene.json"
         ) from None
     return scene_from_json(text, source=str(p))
+
+
+def load_grid(path: str | os.PathLike[str]) -> np.ndarray:
+    """The occupancy grid (H, W) uint8, 1 = obstacle, of a map_server YAML, a PNG/PGM image, a scene folder or a
+    ``scene.json`` (rasterised at 0.05 m/px when no map file is next to it)."""
+    p = Path(path)
+    if p.suffix == ".json" or (p.is_dir() and not (p / "map.yaml").exists() and (p / "scene.json").exists()):
+        return rasterize(load_scene(p))
+    return np.asarray(load_map(p).grid)
