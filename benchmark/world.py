@@ -6,6 +6,7 @@ call, never touching PyBullet's implicit global connection, so many worlds can l
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import tempfile
@@ -42,6 +43,19 @@ class StepResult:
     time: float
 
 
+def _robot_file(preset: RobotPreset) -> Path:
+    """The preset's URDF in a per-user cache folder, written once (atomically) and reused by every world."""
+    text = robot_urdf(preset)
+    folder = Path(tempfile.gettempdir()) / f"scenebench-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
+    path = folder / f"robot-{preset.name}-{hashlib.sha256(text.encode()).hexdigest()[:12]}.urdf"
+    if not path.exists():
+        folder.mkdir(parents=True, exist_ok=True)
+        partial = path.with_suffix(f".{os.getpid()}.tmp")
+        partial.write_text(text)
+        partial.replace(path)
+    return path
+
+
 class World:
     """A scene loaded into PyBullet with a robot and its LiDAR.
 
@@ -75,7 +89,7 @@ class World:
         self.control_period = float(control_period)
         self.substeps = substeps
         self.rng = np.random.default_rng(seed)
-        self._tmp = tempfile.TemporaryDirectory(prefix="scenebench-world-")
+        self._tmp: tempfile.TemporaryDirectory[str] | None = None
         self.scene, scene_dir = self._resolve_scene(scene)
         self.client = pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT)
         if self.client < 0:
@@ -84,13 +98,18 @@ class World:
             self.plane = pybullet.loadURDF(
                 os.path.join(pybullet_data.getDataPath(), "plane.urdf"), physicsClientId=self.client
             )
+            # Without URDF_USE_IMPLICIT_CYLINDER PyBullet turns URDF cylinders into convex hulls with a margin.
             self.scene_body = pybullet.loadURDF(
-                str(scene_dir / "scene.urdf"), useFixedBase=True, physicsClientId=self.client
+                str(scene_dir / "scene.urdf"),
+                useFixedBase=True,
+                flags=pybullet.URDF_USE_IMPLICIT_CYLINDER,
+                physicsClientId=self.client,
             )
-            robot_file = Path(self._tmp.name) / "robot.urdf"
-            robot_file.write_text(robot_urdf(self.robot))
+            robot_file = _robot_file(self.robot)
             self._z = self.robot.height / 2 + 1e-3  # floats 1 mm above the plane: no floor contact
-            self.robot_body = pybullet.loadURDF(str(robot_file), [0, 0, self._z], physicsClientId=self.client)
+            self.robot_body = pybullet.loadURDF(
+                str(robot_file), [0, 0, self._z], flags=pybullet.URDF_USE_IMPLICIT_CYLINDER, physicsClientId=self.client
+            )
             # A zero collision mask keeps the robot and the floor out of every LiDAR ray's broadphase (rays start
             # at the robot's centre, and testing 360 rays against its own cylinder tripled the scan time);
             # getClosestPoints on the (robot, scene) pair ignores masks, so contacts are still reported.
@@ -106,6 +125,7 @@ class World:
 
     def _resolve_scene(self, scene: Scene | str | os.PathLike[str]) -> tuple[Scene, Path]:
         if isinstance(scene, Scene):
+            self._tmp = tempfile.TemporaryDirectory(prefix="scenebench-world-")
             return scene, export_scene(scene, Path(self._tmp.name) / "scene")
         path = Path(scene)
         folder = path if path.is_dir() else path.parent
@@ -122,7 +142,9 @@ class World:
             except pybullet.error:
                 pass
             self.client = -1
-        self._tmp.cleanup()
+        if self._tmp is not None:
+            self._tmp.cleanup()
+            self._tmp = None
 
     def __enter__(self) -> World:
         return self

@@ -56,7 +56,7 @@ def test_driving_straight_one_second_moves_fifteen_centimetres(room_world: World
     room_world.reset((1.0, 2.0, 0.0))
     for _ in range(10):
         result = room_world.step(0.15, 0.0)
-    x, y, yaw = result.pose
+    x, y, _ = result.pose
     assert math.hypot(x - 1.0, y - 2.0) == pytest.approx(0.15, abs=0.01)
     assert result.time == pytest.approx(1.0)
     assert not result.collided
