@@ -254,4 +254,3 @@ def match_fast(
             best_j[uniq] = cj[cols]
     y, x = np.divmod(best_pos, wo)
     return Matches(scores=best, x=x, y=y, angle_index=best_j, constant=constant, column_scores=per_column)
-

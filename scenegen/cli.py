@@ -10,7 +10,7 @@ from typing import Any
 
 from tqdm import tqdm
 
-from scenegen.errors import ConfigError
+from scenegen.errors import ConfigError, ScenegenError
 from scenegen.export import export_scene, load_grid, load_scene
 from scenegen.families import family_ids, generate_scene, get_family
 from scenegen.mapio import load_map
@@ -39,6 +39,12 @@ def generate_scenes(
     if count < 1:
         raise ConfigError(f"--count {count} must be >= 1")
     fam = get_family(family)
+    try:  # fail on an unwritable --out before the progress bar starts
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise ScenegenError(
+            f"cannot create output folder {str(out)!r} ({err.strerror}); choose a writable --out"
+        ) from None
     folders = []
     for s in tqdm(
         range(seed, seed + count), desc=f"generating {fam.id}", unit="scene", disable=not progress or count < 2

@@ -20,6 +20,8 @@ __all__ = ["Navigability", "clearance_m", "disc_kernel", "inflate", "navigabilit
 
 def disc_kernel(radius_px: float) -> np.ndarray:
     """Square uint8 kernel with ones where (dx^2 + dy^2) <= radius_px^2 (a digital disc)."""
+    # 0.15 m / 0.05 m/px is 2.9999999999999996 in floating point: round before flooring so it is 3 px.
+    radius_px = round(radius_px, 9)
     k = int(np.floor(radius_px))
     dy, dx = np.mgrid[-k : k + 1, -k : k + 1]
     return ((dx * dx + dy * dy) <= radius_px * radius_px + 1e-9).astype(np.uint8)

@@ -16,6 +16,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
+from types import MappingProxyType
 from typing import Any, Literal, get_args
 
 import shapely
@@ -173,7 +174,7 @@ class Scene:
         width_m: Extent along x, m.
         height_m: Extent along y, m.
         family: Registry id of the generator family (``"clutter-v0"``), or ``"custom"``.
-        params: The family config that produced the scene (JSON-compatible values).
+        params: The family config that produced the scene (read-only; JSON lists are tuples here).
         seed: Seed of the ``numpy.random.Generator`` that produced it, or None for hand-built scenes.
         generator_version: scenegen version string that produced it.
     """
@@ -193,8 +194,8 @@ class Scene:
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
                 raise SceneFormatError(f"scene {name} {value!r} must be a positive number of metres")
         object.__setattr__(self, "obstacles", tuple(self.obstacles))
-        # A private copy keeps the scene immutable even if the caller mutates its dict.
-        object.__setattr__(self, "params", json.loads(json.dumps(dict(self.params), sort_keys=True)))
+        # A deep-frozen private copy: neither the caller's dict nor ``scene.params[...] = ...`` can change the scene.
+        object.__setattr__(self, "params", _freeze(json.loads(json.dumps(dict(self.params), sort_keys=True))))
         bounds = shapely.box(0.0, 0.0, self.width_m, self.height_m)
         for i, obstacle in enumerate(self.obstacles):
             if not bounds.buffer(1e-9).covers(obstacle.geometry):
@@ -211,7 +212,7 @@ class Scene:
             "width_m": self.width_m,
             "height_m": self.height_m,
             "family": self.family,
-            "params": self.params,
+            "params": _thaw(self.params),
             "seed": self.seed,
             "generator_version": self.generator_version,
             "obstacles": [o.to_dict() for o in self.obstacles],
@@ -281,6 +282,24 @@ def scene_from_json(text: str, source: str = "scene.json") -> Scene:
             " or corrupted: regenerate it, or delete the content_hash field to accept the edit"
         )
     return scene
+
+
+def _freeze(value: Any) -> Any:
+    """JSON value -> read-only equivalent (dicts become MappingProxyType, lists tuples)."""
+    if isinstance(value, dict):
+        return MappingProxyType({k: _freeze(v) for k, v in value.items()})
+    if isinstance(value, list):
+        return tuple(_freeze(v) for v in value)
+    return value
+
+
+def _thaw(value: Any) -> Any:
+    """Inverse of :func:`_freeze`, for JSON output."""
+    if isinstance(value, Mapping):
+        return {k: _thaw(v) for k, v in value.items()}
+    if isinstance(value, tuple):
+        return [_thaw(v) for v in value]
+    return value
 
 
 def _field(data: Mapping[str, Any], name: str, types: type | tuple[type, ...], where: str) -> Any:

@@ -115,7 +115,7 @@ def _paper12() -> SuiteSpec:
         ("d", "maze-v0", {"cells": 5}),
         ("e", "corridors-v0", {"width": 0.45, "width_jitter": 0.1}),
         ("f", "cellular-v0", {"fill": 0.3}),
-        ("g", "clutter-v0", {"density": 0.14, "rotated_share": 0.6}),
+        ("g", "clutter-v0", {"density": 0.12, "min_gap": 0.4, "rotated_share": 0.6}),
         ("h", "small-obstacles-v0", {"n_posts": 50, "n_boxes": 2}),
         ("i", "rooms-v0", {"rows": 2, "cols": 3, "n_furniture": 6}),
         ("j", "open-v0", {"n_obstacles": 2}),
@@ -146,7 +146,7 @@ PROCEDURAL_FAMILIES = (
 PROCEDURAL_LEVELS: dict[str, tuple[dict[str, Any], dict[str, Any], dict[str, Any]]] = {
     # easy, medium, hard overrides per family
     "open-v0": ({"n_obstacles": 2}, {"n_obstacles": 4}, {"n_obstacles": 7}),
-    "clutter-v0": ({"density": 0.06}, {"density": 0.1}, {"density": 0.14}),
+    "clutter-v0": ({"density": 0.06}, {"density": 0.1}, {"density": 0.12, "min_gap": 0.4}),
     "small-obstacles-v0": ({"n_posts": 20}, {"n_posts": 40}, {"n_posts": 70}),
     "rooms-v0": (
         {"rows": 1, "cols": 2, "door_width": 1.0},

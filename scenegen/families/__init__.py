@@ -35,6 +35,11 @@ __all__ = [
 GENERATOR_VERSION = "scenegen-0.1"
 """Recorded in every generated scene; families carry their own ``-vN``."""
 
+
+class DrawRejected(Exception):
+    """Raised by a family's ``build`` when a draw misses its config (e.g. a density it could not reach)."""
+
+
 BuildFn = Callable[[Any, np.random.Generator], list[Obstacle]]
 
 
@@ -185,11 +190,16 @@ def generate_scene(
         raise ConfigError(f"seed {seed!r} must be a non-negative integer")
     rng = np.random.default_rng(int(seed))
     params = dataclasses.asdict(cfg)
-    best_share = 0.0
+    best_share, rejected = 0.0, ""
     for _ in range(cfg.max_tries):
+        try:
+            obstacles = tuple(family.build(cfg, rng))
+        except DrawRejected as why:
+            rejected = str(why)
+            continue
         scene = Scene(
             id=scene_id or f"{family.id}-s{seed}",
-            obstacles=tuple(family.build(cfg, rng)),
+            obstacles=obstacles,
             width_m=cfg.width_m,
             height_m=cfg.height_m,
             family=family.id,
@@ -201,10 +211,15 @@ def generate_scene(
         if nav.ok(cfg.min_free_share):
             return scene
         best_share = max(best_share, nav.share)
-    raise SceneGenerationError(
-        f"family {family.id} with parameters {params} and seed {seed}: no navigable scene in {cfg.max_tries} tries"
-        f" (best main-region share {best_share:.2f} < min_free_share {cfg.min_free_share}); lower the obstacle"
+    reason = (
+        f"last rejected draw: {rejected}"
+        if rejected and best_share == 0.0
+        else f"best main-region share {best_share:.2f} < min_free_share {cfg.min_free_share}; lower the obstacle"
         " density, widen passages, lower min_free_share or raise max_tries"
+    )
+    raise SceneGenerationError(
+        f"family {family.id} with parameters {params} and seed {seed}: no navigable scene in {cfg.max_tries}"
+        f" tries ({reason})"
     )
 
 

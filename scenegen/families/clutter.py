@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenegen.families import register_family
+from scenegen.families import DrawRejected, register_family
 from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
 from scenegen.scene import Obstacle
 
@@ -15,7 +15,9 @@ from scenegen.scene import Obstacle
 @dataclass(frozen=True)
 class ClutterConfig(FamilyConfig):
     """Attributes (besides FamilyConfig's):
-    density: Target share of the area inside the walls covered by obstacles, in [0, 0.35].
+    density: Target share of the area inside the walls covered by obstacles, in [0, 0.3]; a density the gap
+        does not leave room for (about 0.12 at min_gap 0.5 m, 0.14 at 0.4 m) rejects the draw, and after
+        ``max_tries`` draws raises SceneGenerationError.
     box_size: (min, max) box side length, m.
     cylinder_radius: (min, max) cylinder radius, m.
     cylinder_share: Probability that an obstacle is a cylinder rather than a box.
@@ -31,7 +33,7 @@ class ClutterConfig(FamilyConfig):
     min_gap: float = 0.5
 
     def validate(self) -> None:
-        check_range(self, "density", low=0.0, high=0.35)
+        check_range(self, "density", low=0.0, high=0.3)
         check_interval(self, "box_size", low=0.05, high=3.0)
         check_interval(self, "cylinder_radius", low=0.02, high=1.5)
         check_range(self, "cylinder_share", low=0.0, high=1.0)
@@ -54,11 +56,16 @@ def build_clutter(cfg: ClutterConfig, rng: np.random.Generator) -> list[Obstacle
     xmin, ymin, xmax, ymax = cfg.inner
     target = cfg.density * (xmax - xmin) * (ymax - ymin)
     covered, misses = 0.0, 0
-    # Past ~200 misses in a row the free space is saturated at this gap; stop rather than spin.
-    while covered < target and misses < 200:
+    # Past ~400 misses in a row the free space is saturated at this gap; stop rather than spin.
+    while covered < target and misses < 400:
         obstacle = random_obstacle(cfg, layout, rng)
         if layout.try_add(obstacle, cfg.min_gap):
             covered, misses = covered + obstacle.geometry.area, 0
         else:
             misses += 1
+    if covered < 0.9 * target:
+        raise DrawRejected(
+            f"density {cfg.density} was not reached with min_gap {cfg.min_gap} m (random placement saturated at"
+            f" {covered / (target / cfg.density):.3f}); lower density or min_gap (>= robot diameter + 0.1 m)"
+        )
     return layout.obstacles

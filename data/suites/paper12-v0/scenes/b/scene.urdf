@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- scenebench scene b (clutter-v0, seed 1201, hash 18b4f9a660f0308d) -->
+<!-- scenebench scene b (clutter-v0, seed 1201, hash af642325fb5a89a6) -->
 <robot name="scene_b">
   <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
   <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
@@ -98,5 +98,7 @@
     <collision name="box_043"><origin xyz="3.354693 2.165134 0.25" rpy="0 0 0"/><geometry><box size="0.324389 0.365628 0.5"/></geometry></collision>
     <visual name="box_044"><origin xyz="1.962947 2.435483 0.25" rpy="0 0 0"/><geometry><box size="0.377453 0.719441 0.5"/></geometry><material name="box"/></visual>
     <collision name="box_044"><origin xyz="1.962947 2.435483 0.25" rpy="0 0 0"/><geometry><box size="0.377453 0.719441 0.5"/></geometry></collision>
+    <visual name="cylinder_045"><origin xyz="8.474595 2.957572 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.224914" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_045"><origin xyz="8.474595 2.957572 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.224914" length="0.5"/></geometry></collision>
   </link>
 </robot>

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- scenebench scene train-022 (cellular-v0, seed 22, hash 0dff38e49a6e32ca) -->
+<!-- scenebench scene train-022 (cellular-v0, seed 22, hash cb2d9bd18fdd57f0) -->
 <robot name="scene_train-022">
   <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
   <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
@@ -16,255 +16,239 @@
     <collision name="wall_002"><origin xyz="0.05 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
     <visual name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry><material name="wall"/></visual>
     <collision name="wall_003"><origin xyz="9.95 5 0.25" rpy="0 0 0"/><geometry><box size="0.1 9.8 0.5"/></geometry></collision>
-    <visual name="box_004"><origin xyz="1 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 2.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_004"><origin xyz="1 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 2.25 0.5"/></geometry></collision>
-    <visual name="box_005"><origin xyz="7.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_005"><origin xyz="7.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
-    <visual name="box_006"><origin xyz="0.625 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_006"><origin xyz="0.625 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_007"><origin xyz="2.125 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_007"><origin xyz="2.125 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
-    <visual name="box_008"><origin xyz="3.875 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_008"><origin xyz="3.875 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_009"><origin xyz="5.5 8.5 0.25" rpy="0 0 0"/><geometry><box size="1 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_009"><origin xyz="5.5 8.5 0.25" rpy="0 0 0"/><geometry><box size="1 1 0.5"/></geometry></collision>
-    <visual name="box_010"><origin xyz="7.5 8.75 0.25" rpy="0 0 0"/><geometry><box size="1 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_010"><origin xyz="7.5 8.75 0.25" rpy="0 0 0"/><geometry><box size="1 0.5 0.5"/></geometry></collision>
-    <visual name="box_011"><origin xyz="2.375 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_011"><origin xyz="2.375 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_012"><origin xyz="3.625 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_012"><origin xyz="3.625 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_013"><origin xyz="4.875 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_013"><origin xyz="4.875 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_014"><origin xyz="6.25 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_014"><origin xyz="6.25 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
-    <visual name="box_015"><origin xyz="8.5 7.5 0.25" rpy="0 0 0"/><geometry><box size="1 2.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_015"><origin xyz="8.5 7.5 0.25" rpy="0 0 0"/><geometry><box size="1 2.5 0.5"/></geometry></collision>
-    <visual name="box_016"><origin xyz="1.625 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_016"><origin xyz="1.625 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry></collision>
-    <visual name="box_017"><origin xyz="3.375 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_017"><origin xyz="3.375 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_018"><origin xyz="4.125 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_018"><origin xyz="4.125 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_019"><origin xyz="6.625 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_019"><origin xyz="6.625 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_020"><origin xyz="7.75 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_020"><origin xyz="7.75 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_021"><origin xyz="9.25 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_021"><origin xyz="9.25 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_022"><origin xyz="7.875 7.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 2 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_022"><origin xyz="7.875 7.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 2 0.5"/></geometry></collision>
-    <visual name="box_023"><origin xyz="9.125 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_023"><origin xyz="9.125 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_024"><origin xyz="0.625 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_024"><origin xyz="0.625 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_025"><origin xyz="6 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_025"><origin xyz="6 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_026"><origin xyz="1.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_026"><origin xyz="1.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_027"><origin xyz="2.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_027"><origin xyz="2.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_028"><origin xyz="7.625 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_028"><origin xyz="7.625 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
-    <visual name="box_029"><origin xyz="6.125 6 0.25" rpy="0 0 0"/><geometry><box size="0.25 3 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_029"><origin xyz="6.125 6 0.25" rpy="0 0 0"/><geometry><box size="0.25 3 0.5"/></geometry></collision>
-    <visual name="box_030"><origin xyz="9.125 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_030"><origin xyz="9.125 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_031"><origin xyz="0.875 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_031"><origin xyz="0.875 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_032"><origin xyz="5 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_032"><origin xyz="5 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
-    <visual name="box_033"><origin xyz="5.875 6 0.25" rpy="0 0 0"/><geometry><box size="0.25 2.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_033"><origin xyz="5.875 6 0.25" rpy="0 0 0"/><geometry><box size="0.25 2.5 0.5"/></geometry></collision>
-    <visual name="box_034"><origin xyz="6.375 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_034"><origin xyz="6.375 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_035"><origin xyz="5.5 6.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_035"><origin xyz="5.5 6.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
-    <visual name="box_036"><origin xyz="6.625 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_036"><origin xyz="6.625 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_037"><origin xyz="7.375 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_037"><origin xyz="7.375 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_038"><origin xyz="9.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_038"><origin xyz="9.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_039"><origin xyz="2.375 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_039"><origin xyz="2.375 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry></collision>
-    <visual name="box_040"><origin xyz="7 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_040"><origin xyz="7 6.5 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
-    <visual name="box_041"><origin xyz="1.75 5.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_041"><origin xyz="1.75 5.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry></collision>
-    <visual name="box_042"><origin xyz="5.625 6.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_042"><origin xyz="5.625 6.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_043"><origin xyz="1.25 6 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_043"><origin xyz="1.25 6 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
-    <visual name="box_044"><origin xyz="2.25 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_044"><origin xyz="2.25 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry></collision>
-    <visual name="box_045"><origin xyz="3.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_045"><origin xyz="3.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 5 0.5"/></geometry></collision>
-    <visual name="box_046"><origin xyz="7.125 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_046"><origin xyz="7.125 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_047"><origin xyz="8.75 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_047"><origin xyz="8.75 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_048"><origin xyz="3.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_048"><origin xyz="3.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry></collision>
-    <visual name="box_049"><origin xyz="4.625 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_049"><origin xyz="4.625 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry></collision>
-    <visual name="box_050"><origin xyz="8.625 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_050"><origin xyz="8.625 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_051"><origin xyz="1.375 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_051"><origin xyz="1.375 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_052"><origin xyz="2.625 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_052"><origin xyz="2.625 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_053"><origin xyz="4 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_053"><origin xyz="4 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry></collision>
-    <visual name="box_054"><origin xyz="5.125 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_054"><origin xyz="5.125 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_055"><origin xyz="5.625 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_055"><origin xyz="5.625 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_056"><origin xyz="6.375 5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_056"><origin xyz="6.375 5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
-    <visual name="box_057"><origin xyz="6.875 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_057"><origin xyz="6.875 5.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_058"><origin xyz="8.25 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_058"><origin xyz="8.25 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
-    <visual name="box_059"><origin xyz="8.875 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_059"><origin xyz="8.875 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_060"><origin xyz="4.375 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_060"><origin xyz="4.375 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_061"><origin xyz="4.875 5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_061"><origin xyz="4.875 5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_062"><origin xyz="5.375 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_062"><origin xyz="5.375 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_063"><origin xyz="6.625 4.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_063"><origin xyz="6.625 4.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
-    <visual name="box_064"><origin xyz="7.25 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_064"><origin xyz="7.25 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_065"><origin xyz="7.875 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_065"><origin xyz="7.875 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_066"><origin xyz="9.125 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_066"><origin xyz="9.125 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_067"><origin xyz="1.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_067"><origin xyz="1.625 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_068"><origin xyz="2.625 4.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 2 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_068"><origin xyz="2.625 4.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 2 0.5"/></geometry></collision>
-    <visual name="box_069"><origin xyz="3.125 3.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 3.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_069"><origin xyz="3.125 3.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 3.5 0.5"/></geometry></collision>
-    <visual name="box_070"><origin xyz="7.125 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_070"><origin xyz="7.125 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_071"><origin xyz="2.875 3.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 3 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_071"><origin xyz="2.875 3.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 3 0.5"/></geometry></collision>
-    <visual name="box_072"><origin xyz="0.875 4.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_072"><origin xyz="0.875 4.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_073"><origin xyz="2.375 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_073"><origin xyz="2.375 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_074"><origin xyz="3.875 4.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_074"><origin xyz="3.875 4.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_075"><origin xyz="7.875 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_075"><origin xyz="7.875 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
-    <visual name="box_076"><origin xyz="0.625 4.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_076"><origin xyz="0.625 4.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_077"><origin xyz="2.125 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_077"><origin xyz="2.125 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_078"><origin xyz="7.625 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_078"><origin xyz="7.625 4 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_079"><origin xyz="8.125 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_079"><origin xyz="8.125 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
-    <visual name="box_080"><origin xyz="1.875 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_080"><origin xyz="1.875 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_081"><origin xyz="4.25 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_081"><origin xyz="4.25 4.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_082"><origin xyz="8.875 3.75 0.25" rpy="0 0 0"/><geometry><box size="1.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_082"><origin xyz="8.875 3.75 0.25" rpy="0 0 0"/><geometry><box size="1.25 1 0.5"/></geometry></collision>
-    <visual name="box_083"><origin xyz="4.375 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_083"><origin xyz="4.375 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_084"><origin xyz="1.125 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_084"><origin xyz="1.125 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_085"><origin xyz="4.75 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_085"><origin xyz="4.75 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
-    <visual name="box_086"><origin xyz="5.875 3.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_086"><origin xyz="5.875 3.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_087"><origin xyz="0.875 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_087"><origin xyz="0.875 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_088"><origin xyz="3.625 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_088"><origin xyz="3.625 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry></collision>
-    <visual name="box_089"><origin xyz="4.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_089"><origin xyz="4.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_090"><origin xyz="5.625 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_090"><origin xyz="5.625 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_091"><origin xyz="6.125 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_091"><origin xyz="6.125 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_092"><origin xyz="8.75 3.125 0.25" rpy="0 0 0"/><geometry><box size="1 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_092"><origin xyz="8.75 3.125 0.25" rpy="0 0 0"/><geometry><box size="1 0.25 0.5"/></geometry></collision>
-    <visual name="box_093"><origin xyz="0.625 2.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_093"><origin xyz="0.625 2.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_094"><origin xyz="1.375 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_094"><origin xyz="1.375 2.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_095"><origin xyz="4 2.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_095"><origin xyz="4 2.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
-    <visual name="box_096"><origin xyz="5.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_096"><origin xyz="5.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_097"><origin xyz="8.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_097"><origin xyz="8.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry></collision>
-    <visual name="box_098"><origin xyz="1.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_098"><origin xyz="1.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_099"><origin xyz="4.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_099"><origin xyz="4.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_100"><origin xyz="5.125 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_100"><origin xyz="5.125 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_101"><origin xyz="7 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_101"><origin xyz="7 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry></collision>
-    <visual name="box_102"><origin xyz="2.625 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_102"><origin xyz="2.625 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_103"><origin xyz="6.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.75 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_103"><origin xyz="6.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.75 1.25 0.5"/></geometry></collision>
-    <visual name="box_104"><origin xyz="7.5 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_104"><origin xyz="7.5 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
-    <visual name="box_105"><origin xyz="4.875 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_105"><origin xyz="4.875 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_106"><origin xyz="8.375 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_106"><origin xyz="8.375 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
-    <visual name="box_107"><origin xyz="4.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_107"><origin xyz="4.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
-    <visual name="box_108"><origin xyz="5.875 1.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_108"><origin xyz="5.875 1.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_109"><origin xyz="8.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_109"><origin xyz="8.375 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_110"><origin xyz="1.625 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_110"><origin xyz="1.625 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_111"><origin xyz="4.5 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_111"><origin xyz="4.5 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
-    <visual name="box_112"><origin xyz="5.125 1.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_112"><origin xyz="5.125 1.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_113"><origin xyz="5.625 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_113"><origin xyz="5.625 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
-    <visual name="box_114"><origin xyz="6.875 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_114"><origin xyz="6.875 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_115"><origin xyz="1.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_115"><origin xyz="1.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
-    <visual name="box_116"><origin xyz="5.375 1 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_116"><origin xyz="5.375 1 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
-    <visual name="box_117"><origin xyz="7.125 1.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_117"><origin xyz="7.125 1.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_118"><origin xyz="1.875 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_118"><origin xyz="1.875 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_119"><origin xyz="3 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_119"><origin xyz="3 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_120"><origin xyz="4.125 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_120"><origin xyz="4.125 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_121"><origin xyz="6.25 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_121"><origin xyz="6.25 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_122"><origin xyz="1.125 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_122"><origin xyz="1.125 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_123"><origin xyz="3.25 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_123"><origin xyz="3.25 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_124"><origin xyz="6.5 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_124"><origin xyz="6.5 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
-    <visual name="box_125"><origin xyz="7.375 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_125"><origin xyz="7.375 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
-    <visual name="box_126"><origin xyz="3.375 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_126"><origin xyz="3.375 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_127"><origin xyz="6.375 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_127"><origin xyz="6.375 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
-    <visual name="box_128"><origin xyz="7.125 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_128"><origin xyz="7.125 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_004"><origin xyz="2.5 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_004"><origin xyz="2.5 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_005"><origin xyz="6.125 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_005"><origin xyz="6.125 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_006"><origin xyz="8.5 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_006"><origin xyz="8.5 9.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_007"><origin xyz="1.125 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_007"><origin xyz="1.125 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_008"><origin xyz="2.625 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_008"><origin xyz="2.625 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_009"><origin xyz="6.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_009"><origin xyz="6.125 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_010"><origin xyz="6.625 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_010"><origin xyz="6.625 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_011"><origin xyz="8.625 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_011"><origin xyz="8.625 9.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_012"><origin xyz="0.875 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_012"><origin xyz="0.875 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_013"><origin xyz="1.375 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_013"><origin xyz="1.375 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_014"><origin xyz="3.125 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_014"><origin xyz="3.125 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry></collision>
+    <visual name="box_015"><origin xyz="5.125 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_015"><origin xyz="5.125 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_016"><origin xyz="5.625 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_016"><origin xyz="5.625 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_017"><origin xyz="7 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_017"><origin xyz="7 8.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_018"><origin xyz="2.125 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_018"><origin xyz="2.125 8.375 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.75 0.5"/></geometry></collision>
+    <visual name="box_019"><origin xyz="3.625 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_019"><origin xyz="3.625 8.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_020"><origin xyz="5.375 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_020"><origin xyz="5.375 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_021"><origin xyz="5.875 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_021"><origin xyz="5.875 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_022"><origin xyz="6.625 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_022"><origin xyz="6.625 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_023"><origin xyz="7.375 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_023"><origin xyz="7.375 8.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_024"><origin xyz="7.875 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_024"><origin xyz="7.875 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_025"><origin xyz="3.875 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_025"><origin xyz="3.875 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry></collision>
+    <visual name="box_026"><origin xyz="6.25 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_026"><origin xyz="6.25 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.75 0.5"/></geometry></collision>
+    <visual name="box_027"><origin xyz="7.625 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_027"><origin xyz="7.625 7.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_028"><origin xyz="8.125 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_028"><origin xyz="8.125 8.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_029"><origin xyz="0.625 8 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_029"><origin xyz="0.625 8 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_030"><origin xyz="1.375 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_030"><origin xyz="1.375 8.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_031"><origin xyz="4.125 7.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_031"><origin xyz="4.125 7.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
+    <visual name="box_032"><origin xyz="4.5 7.5 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_032"><origin xyz="4.5 7.5 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry></collision>
+    <visual name="box_033"><origin xyz="6.625 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_033"><origin xyz="6.625 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_034"><origin xyz="7.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_034"><origin xyz="7.375 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_035"><origin xyz="9.375 7.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_035"><origin xyz="9.375 7.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_036"><origin xyz="1.75 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_036"><origin xyz="1.75 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_037"><origin xyz="3.625 7.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_037"><origin xyz="3.625 7.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_038"><origin xyz="4.875 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_038"><origin xyz="4.875 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_039"><origin xyz="5.875 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_039"><origin xyz="5.875 7.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_040"><origin xyz="9.125 7.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_040"><origin xyz="9.125 7.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_041"><origin xyz="1.125 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_041"><origin xyz="1.125 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_042"><origin xyz="1.875 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_042"><origin xyz="1.875 7.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_043"><origin xyz="2.75 7.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_043"><origin xyz="2.75 7.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
+    <visual name="box_044"><origin xyz="3.375 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_044"><origin xyz="3.375 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_045"><origin xyz="0.875 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_045"><origin xyz="0.875 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_046"><origin xyz="1.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_046"><origin xyz="1.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_047"><origin xyz="3.125 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_047"><origin xyz="3.125 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_048"><origin xyz="5.125 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_048"><origin xyz="5.125 7 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_049"><origin xyz="7 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_049"><origin xyz="7 7.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_050"><origin xyz="1.625 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_050"><origin xyz="1.625 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_051"><origin xyz="4.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_051"><origin xyz="4.375 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_052"><origin xyz="6.875 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_052"><origin xyz="6.875 6.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_053"><origin xyz="2.375 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 2 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_053"><origin xyz="2.375 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 2 0.5"/></geometry></collision>
+    <visual name="box_054"><origin xyz="6.375 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_054"><origin xyz="6.375 6.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_055"><origin xyz="2.125 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_055"><origin xyz="2.125 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_056"><origin xyz="2.625 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_056"><origin xyz="2.625 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry></collision>
+    <visual name="box_057"><origin xyz="1.875 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_057"><origin xyz="1.875 6.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_058"><origin xyz="4.25 5.75 0.25" rpy="0 0 0"/><geometry><box size="1 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_058"><origin xyz="4.25 5.75 0.25" rpy="0 0 0"/><geometry><box size="1 1 0.5"/></geometry></collision>
+    <visual name="box_059"><origin xyz="3.25 5.5 0.25" rpy="0 0 0"/><geometry><box size="1 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_059"><origin xyz="3.25 5.5 0.25" rpy="0 0 0"/><geometry><box size="1 1 0.5"/></geometry></collision>
+    <visual name="box_060"><origin xyz="4.875 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_060"><origin xyz="4.875 5.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_061"><origin xyz="8.625 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_061"><origin xyz="8.625 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_062"><origin xyz="5.125 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_062"><origin xyz="5.125 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_063"><origin xyz="6.25 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_063"><origin xyz="6.25 5.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_064"><origin xyz="8.375 5.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_064"><origin xyz="8.375 5.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_065"><origin xyz="2.125 5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_065"><origin xyz="2.125 5 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_066"><origin xyz="6.375 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_066"><origin xyz="6.375 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_067"><origin xyz="8.125 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_067"><origin xyz="8.125 5.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_068"><origin xyz="1.75 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_068"><origin xyz="1.75 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_069"><origin xyz="4.25 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_069"><origin xyz="4.25 5.125 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_070"><origin xyz="1.875 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_070"><origin xyz="1.875 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_071"><origin xyz="4.375 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_071"><origin xyz="4.375 4.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_072"><origin xyz="4 4 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_072"><origin xyz="4 4 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.5 0.5"/></geometry></collision>
+    <visual name="box_073"><origin xyz="0.75 4.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_073"><origin xyz="0.75 4.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_074"><origin xyz="4.375 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_074"><origin xyz="4.375 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.25 0.5"/></geometry></collision>
+    <visual name="box_075"><origin xyz="7.5 4 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_075"><origin xyz="7.5 4 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry></collision>
+    <visual name="box_076"><origin xyz="1 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_076"><origin xyz="1 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.5 1 0.5"/></geometry></collision>
+    <visual name="box_077"><origin xyz="3.625 3.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_077"><origin xyz="3.625 3.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.75 0.5"/></geometry></collision>
+    <visual name="box_078"><origin xyz="4.75 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_078"><origin xyz="4.75 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.75 0.5"/></geometry></collision>
+    <visual name="box_079"><origin xyz="1.75 3.375 0.25" rpy="0 0 0"/><geometry><box size="1 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_079"><origin xyz="1.75 3.375 0.25" rpy="0 0 0"/><geometry><box size="1 1.25 0.5"/></geometry></collision>
+    <visual name="box_080"><origin xyz="3.375 3.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_080"><origin xyz="3.375 3.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1.5 0.5"/></geometry></collision>
+    <visual name="box_081"><origin xyz="5.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_081"><origin xyz="5.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_082"><origin xyz="6.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_082"><origin xyz="6.375 3.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_083"><origin xyz="7.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_083"><origin xyz="7.125 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_084"><origin xyz="7.875 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_084"><origin xyz="7.875 3.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_085"><origin xyz="6.125 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_085"><origin xyz="6.125 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_086"><origin xyz="6.625 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_086"><origin xyz="6.625 3.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_087"><origin xyz="9.125 3.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_087"><origin xyz="9.125 3.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_088"><origin xyz="2.5 3.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_088"><origin xyz="2.5 3.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_089"><origin xyz="8.875 3 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_089"><origin xyz="8.875 3 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_090"><origin xyz="1.125 2.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_090"><origin xyz="1.125 2.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_091"><origin xyz="2.625 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_091"><origin xyz="2.625 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_092"><origin xyz="3.875 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_092"><origin xyz="3.875 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_093"><origin xyz="7 3 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_093"><origin xyz="7 3 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
+    <visual name="box_094"><origin xyz="8.625 3 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_094"><origin xyz="8.625 3 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_095"><origin xyz="9.375 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_095"><origin xyz="9.375 3.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_096"><origin xyz="7.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_096"><origin xyz="7.375 2.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_097"><origin xyz="0.875 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_097"><origin xyz="0.875 2.25 0.25" rpy="0 0 0"/><geometry><box size="0.25 1 0.5"/></geometry></collision>
+    <visual name="box_098"><origin xyz="1.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_098"><origin xyz="1.625 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_099"><origin xyz="6.875 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_099"><origin xyz="6.875 2.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_100"><origin xyz="3.125 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_100"><origin xyz="3.125 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_101"><origin xyz="2.875 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_101"><origin xyz="2.875 2.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_102"><origin xyz="4.375 2 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_102"><origin xyz="4.375 2 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_103"><origin xyz="8.125 2 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_103"><origin xyz="8.125 2 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry></collision>
+    <visual name="box_104"><origin xyz="4.125 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_104"><origin xyz="4.125 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_105"><origin xyz="6.125 1.75 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_105"><origin xyz="6.125 1.75 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.5 0.5"/></geometry></collision>
+    <visual name="box_106"><origin xyz="7.625 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_106"><origin xyz="7.625 1.875 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_107"><origin xyz="8.75 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_107"><origin xyz="8.75 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.5 1.25 0.5"/></geometry></collision>
+    <visual name="box_108"><origin xyz="1.125 1.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_108"><origin xyz="1.125 1.5 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_109"><origin xyz="8.25 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_109"><origin xyz="8.25 1.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_110"><origin xyz="9.125 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_110"><origin xyz="9.125 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_111"><origin xyz="1.375 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_111"><origin xyz="1.375 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_112"><origin xyz="4 1.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_112"><origin xyz="4 1.25 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.5 0.5"/></geometry></collision>
+    <visual name="box_113"><origin xyz="6.125 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_113"><origin xyz="6.125 1.375 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_114"><origin xyz="8.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_114"><origin xyz="8.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.75 0.5"/></geometry></collision>
+    <visual name="box_115"><origin xyz="3.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_115"><origin xyz="3.375 1.125 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_116"><origin xyz="2.875 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_116"><origin xyz="2.875 0.875 0.25" rpy="0 0 0"/><geometry><box size="0.75 0.25 0.5"/></geometry></collision>
+    <visual name="box_117"><origin xyz="5.625 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_117"><origin xyz="5.625 0.75 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.5 0.5"/></geometry></collision>
+    <visual name="box_118"><origin xyz="2.75 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_118"><origin xyz="2.75 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.5 0.25 0.5"/></geometry></collision>
+    <visual name="box_119"><origin xyz="5.375 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_119"><origin xyz="5.375 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
+    <visual name="box_120"><origin xyz="8.625 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_120"><origin xyz="8.625 0.625 0.25" rpy="0 0 0"/><geometry><box size="0.25 0.25 0.5"/></geometry></collision>
   </link>
 </robot>

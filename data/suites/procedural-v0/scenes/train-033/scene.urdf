@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- scenebench scene train-033 (clutter-v0, seed 33, hash 33e510d5f5f718cc) -->
+<!-- scenebench scene train-033 (clutter-v0, seed 33, hash 111ffe109ed7d44b) -->
 <robot name="scene_train-033">
   <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
   <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
@@ -86,5 +86,11 @@
     <collision name="cylinder_037"><origin xyz="3.495985 6.430384 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.179381" length="0.5"/></geometry></collision>
     <visual name="box_038"><origin xyz="4.265454 4.178885 0.25" rpy="0 0 0"/><geometry><box size="0.601209 0.304026 0.5"/></geometry><material name="box"/></visual>
     <collision name="box_038"><origin xyz="4.265454 4.178885 0.25" rpy="0 0 0"/><geometry><box size="0.601209 0.304026 0.5"/></geometry></collision>
+    <visual name="cylinder_039"><origin xyz="6.00081 3.414905 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.211571" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_039"><origin xyz="6.00081 3.414905 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.211571" length="0.5"/></geometry></collision>
+    <visual name="cylinder_040"><origin xyz="4.098809 0.954212 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.324997" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_040"><origin xyz="4.098809 0.954212 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.324997" length="0.5"/></geometry></collision>
+    <visual name="box_041"><origin xyz="0.850601 8.714958 0.25" rpy="0 0 0"/><geometry><box size="0.330313 0.57746 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_041"><origin xyz="0.850601 8.714958 0.25" rpy="0 0 0"/><geometry><box size="0.330313 0.57746 0.5"/></geometry></collision>
   </link>
 </robot>

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- scenebench scene train-113 (clutter-v0, seed 113, hash 73f92a5e4e712825) -->
+<!-- scenebench scene train-113 (clutter-v0, seed 113, hash b8215d3afaf833a2) -->
 <robot name="scene_train-113">
   <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
   <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
@@ -30,59 +30,67 @@
     <collision name="cylinder_009"><origin xyz="3.116277 4.787168 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.369501" length="0.5"/></geometry></collision>
     <visual name="cylinder_010"><origin xyz="1.053244 6.969724 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.351011" length="0.5"/></geometry><material name="cylinder"/></visual>
     <collision name="cylinder_010"><origin xyz="1.053244 6.969724 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.351011" length="0.5"/></geometry></collision>
-    <visual name="cylinder_011"><origin xyz="4.384994 4.159644 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.399398" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_011"><origin xyz="4.384994 4.159644 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.399398" length="0.5"/></geometry></collision>
-    <visual name="cylinder_012"><origin xyz="6.514439 1.829307 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.254906" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_012"><origin xyz="6.514439 1.829307 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.254906" length="0.5"/></geometry></collision>
-    <visual name="box_013"><origin xyz="4.144977 2.364363 0.25" rpy="0 0 0"/><geometry><box size="0.626157 0.641782 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_013"><origin xyz="4.144977 2.364363 0.25" rpy="0 0 0"/><geometry><box size="0.626157 0.641782 0.5"/></geometry></collision>
-    <visual name="cylinder_014"><origin xyz="6.199489 6.688193 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.216241" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_014"><origin xyz="6.199489 6.688193 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.216241" length="0.5"/></geometry></collision>
-    <visual name="cylinder_015"><origin xyz="5.318028 5.435791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.179014" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_015"><origin xyz="5.318028 5.435791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.179014" length="0.5"/></geometry></collision>
-    <visual name="cylinder_016"><origin xyz="4.070253 8.13904 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.300477" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_016"><origin xyz="4.070253 8.13904 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.300477" length="0.5"/></geometry></collision>
-    <visual name="cylinder_017"><origin xyz="5.824722 1.010812 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.223951" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_017"><origin xyz="5.824722 1.010812 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.223951" length="0.5"/></geometry></collision>
-    <visual name="cylinder_018"><origin xyz="3.709141 6.331492 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.225108" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_018"><origin xyz="3.709141 6.331492 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.225108" length="0.5"/></geometry></collision>
-    <visual name="box_019"><origin xyz="1.339198 8.591855 0.25" rpy="0 0 0"/><geometry><box size="0.665815 0.862572 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_019"><origin xyz="1.339198 8.591855 0.25" rpy="0 0 0"/><geometry><box size="0.665815 0.862572 0.5"/></geometry></collision>
-    <visual name="cylinder_020"><origin xyz="5.916546 8.168736 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.257335" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_020"><origin xyz="5.916546 8.168736 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.257335" length="0.5"/></geometry></collision>
-    <visual name="box_021"><origin xyz="2.426098 7.247907 0.25" rpy="0 0 0"/><geometry><box size="0.823061 0.838488 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_021"><origin xyz="2.426098 7.247907 0.25" rpy="0 0 0"/><geometry><box size="0.823061 0.838488 0.5"/></geometry></collision>
-    <visual name="cylinder_022"><origin xyz="9.087475 1.960007 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.262891" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_022"><origin xyz="9.087475 1.960007 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.262891" length="0.5"/></geometry></collision>
-    <visual name="box_023"><origin xyz="8.159137 3.380442 0.25" rpy="0 0 0"/><geometry><box size="0.386759 0.467781 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_023"><origin xyz="8.159137 3.380442 0.25" rpy="0 0 0"/><geometry><box size="0.386759 0.467781 0.5"/></geometry></collision>
-    <visual name="cylinder_024"><origin xyz="5.095581 8.812791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.169883" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_024"><origin xyz="5.095581 8.812791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.169883" length="0.5"/></geometry></collision>
-    <visual name="cylinder_025"><origin xyz="2.541175 5.773792 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.173819" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_025"><origin xyz="2.541175 5.773792 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.173819" length="0.5"/></geometry></collision>
-    <visual name="box_026"><origin xyz="6.91142 4.759747 0.25" rpy="0 0 0"/><geometry><box size="0.889637 0.517657 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_026"><origin xyz="6.91142 4.759747 0.25" rpy="0 0 0"/><geometry><box size="0.889637 0.517657 0.5"/></geometry></collision>
-    <visual name="box_027"><origin xyz="1.954959 2.118644 0.25" rpy="0 0 0"/><geometry><box size="0.741538 0.672395 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_027"><origin xyz="1.954959 2.118644 0.25" rpy="0 0 0"/><geometry><box size="0.741538 0.672395 0.5"/></geometry></collision>
-    <visual name="box_028"><origin xyz="5.340978 2.0289 0.25" rpy="0 0 0"/><geometry><box size="0.51968 0.607718 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_028"><origin xyz="5.340978 2.0289 0.25" rpy="0 0 0"/><geometry><box size="0.51968 0.607718 0.5"/></geometry></collision>
-    <visual name="cylinder_029"><origin xyz="7.633679 1.513339 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.313142" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_029"><origin xyz="7.633679 1.513339 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.313142" length="0.5"/></geometry></collision>
-    <visual name="cylinder_030"><origin xyz="8.865948 5.371673 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.244079" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_030"><origin xyz="8.865948 5.371673 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.244079" length="0.5"/></geometry></collision>
-    <visual name="cylinder_031"><origin xyz="4.259756 1.051382 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.327764" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_031"><origin xyz="4.259756 1.051382 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.327764" length="0.5"/></geometry></collision>
-    <visual name="cylinder_032"><origin xyz="8.389021 7.897284 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.177966" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_032"><origin xyz="8.389021 7.897284 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.177966" length="0.5"/></geometry></collision>
-    <visual name="box_033"><origin xyz="2.881661 8.679945 0.25" rpy="0 0 0"/><geometry><box size="0.572685 0.78017 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_033"><origin xyz="2.881661 8.679945 0.25" rpy="0 0 0"/><geometry><box size="0.572685 0.78017 0.5"/></geometry></collision>
-    <visual name="cylinder_034"><origin xyz="9.139774 6.54887 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.152331" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_034"><origin xyz="9.139774 6.54887 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.152331" length="0.5"/></geometry></collision>
-    <visual name="box_035"><origin xyz="3.078688 3.250087 0.25" rpy="0 0 0"/><geometry><box size="0.345236 0.418038 0.5"/></geometry><material name="box"/></visual>
-    <collision name="box_035"><origin xyz="3.078688 3.250087 0.25" rpy="0 0 0"/><geometry><box size="0.345236 0.418038 0.5"/></geometry></collision>
-    <visual name="cylinder_036"><origin xyz="5.615025 3.883645 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.264501" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_036"><origin xyz="5.615025 3.883645 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.264501" length="0.5"/></geometry></collision>
-    <visual name="cylinder_037"><origin xyz="0.84143 5.318325 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.186218" length="0.5"/></geometry><material name="cylinder"/></visual>
-    <collision name="cylinder_037"><origin xyz="0.84143 5.318325 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.186218" length="0.5"/></geometry></collision>
+    <visual name="cylinder_011"><origin xyz="0.801105 1.298698 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.268121" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_011"><origin xyz="0.801105 1.298698 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.268121" length="0.5"/></geometry></collision>
+    <visual name="cylinder_012"><origin xyz="4.384994 4.159644 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.399398" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_012"><origin xyz="4.384994 4.159644 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.399398" length="0.5"/></geometry></collision>
+    <visual name="cylinder_013"><origin xyz="6.514439 1.829307 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.254906" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_013"><origin xyz="6.514439 1.829307 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.254906" length="0.5"/></geometry></collision>
+    <visual name="box_014"><origin xyz="4.144977 2.364363 0.25" rpy="0 0 0"/><geometry><box size="0.626157 0.641782 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_014"><origin xyz="4.144977 2.364363 0.25" rpy="0 0 0"/><geometry><box size="0.626157 0.641782 0.5"/></geometry></collision>
+    <visual name="cylinder_015"><origin xyz="6.199489 6.688193 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.216241" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_015"><origin xyz="6.199489 6.688193 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.216241" length="0.5"/></geometry></collision>
+    <visual name="cylinder_016"><origin xyz="5.318028 5.435791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.179014" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_016"><origin xyz="5.318028 5.435791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.179014" length="0.5"/></geometry></collision>
+    <visual name="cylinder_017"><origin xyz="4.070253 8.13904 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.300477" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_017"><origin xyz="4.070253 8.13904 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.300477" length="0.5"/></geometry></collision>
+    <visual name="cylinder_018"><origin xyz="5.824722 1.010812 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.223951" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_018"><origin xyz="5.824722 1.010812 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.223951" length="0.5"/></geometry></collision>
+    <visual name="cylinder_019"><origin xyz="3.709141 6.331492 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.225108" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_019"><origin xyz="3.709141 6.331492 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.225108" length="0.5"/></geometry></collision>
+    <visual name="box_020"><origin xyz="1.339198 8.591855 0.25" rpy="0 0 0"/><geometry><box size="0.665815 0.862572 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_020"><origin xyz="1.339198 8.591855 0.25" rpy="0 0 0"/><geometry><box size="0.665815 0.862572 0.5"/></geometry></collision>
+    <visual name="cylinder_021"><origin xyz="5.916546 8.168736 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.257335" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_021"><origin xyz="5.916546 8.168736 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.257335" length="0.5"/></geometry></collision>
+    <visual name="box_022"><origin xyz="9.204039 1.196456 0.25" rpy="0 0 3.116211"/><geometry><box size="0.534779 0.602706 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_022"><origin xyz="9.204039 1.196456 0.25" rpy="0 0 3.116211"/><geometry><box size="0.534779 0.602706 0.5"/></geometry></collision>
+    <visual name="box_023"><origin xyz="2.426098 7.247907 0.25" rpy="0 0 0"/><geometry><box size="0.823061 0.838488 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_023"><origin xyz="2.426098 7.247907 0.25" rpy="0 0 0"/><geometry><box size="0.823061 0.838488 0.5"/></geometry></collision>
+    <visual name="box_024"><origin xyz="2.667045 3.171939 0.25" rpy="0 0 0"/><geometry><box size="0.956902 0.973972 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_024"><origin xyz="2.667045 3.171939 0.25" rpy="0 0 0"/><geometry><box size="0.956902 0.973972 0.5"/></geometry></collision>
+    <visual name="box_025"><origin xyz="8.159137 3.380442 0.25" rpy="0 0 0"/><geometry><box size="0.386759 0.467781 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_025"><origin xyz="8.159137 3.380442 0.25" rpy="0 0 0"/><geometry><box size="0.386759 0.467781 0.5"/></geometry></collision>
+    <visual name="cylinder_026"><origin xyz="5.095581 8.812791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.169883" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_026"><origin xyz="5.095581 8.812791 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.169883" length="0.5"/></geometry></collision>
+    <visual name="cylinder_027"><origin xyz="2.541175 5.773792 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.173819" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_027"><origin xyz="2.541175 5.773792 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.173819" length="0.5"/></geometry></collision>
+    <visual name="box_028"><origin xyz="6.91142 4.759747 0.25" rpy="0 0 0"/><geometry><box size="0.889637 0.517657 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_028"><origin xyz="6.91142 4.759747 0.25" rpy="0 0 0"/><geometry><box size="0.889637 0.517657 0.5"/></geometry></collision>
+    <visual name="cylinder_029"><origin xyz="1.380137 2.328086 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.359121" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_029"><origin xyz="1.380137 2.328086 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.359121" length="0.5"/></geometry></collision>
+    <visual name="box_030"><origin xyz="9.106179 8.84266 0.25" rpy="0 0 1.358487"/><geometry><box size="0.654418 0.524813 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_030"><origin xyz="9.106179 8.84266 0.25" rpy="0 0 1.358487"/><geometry><box size="0.654418 0.524813 0.5"/></geometry></collision>
+    <visual name="cylinder_031"><origin xyz="9.260114 4.502531 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.186796" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_031"><origin xyz="9.260114 4.502531 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.186796" length="0.5"/></geometry></collision>
+    <visual name="box_032"><origin xyz="5.340978 2.0289 0.25" rpy="0 0 0"/><geometry><box size="0.51968 0.607718 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_032"><origin xyz="5.340978 2.0289 0.25" rpy="0 0 0"/><geometry><box size="0.51968 0.607718 0.5"/></geometry></collision>
+    <visual name="cylinder_033"><origin xyz="7.633679 1.513339 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.313142" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_033"><origin xyz="7.633679 1.513339 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.313142" length="0.5"/></geometry></collision>
+    <visual name="cylinder_034"><origin xyz="8.865948 5.371673 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.244079" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_034"><origin xyz="8.865948 5.371673 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.244079" length="0.5"/></geometry></collision>
+    <visual name="box_035"><origin xyz="2.312255 1.105673 0.25" rpy="0 0 0"/><geometry><box size="0.49413 0.861683 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_035"><origin xyz="2.312255 1.105673 0.25" rpy="0 0 0"/><geometry><box size="0.49413 0.861683 0.5"/></geometry></collision>
+    <visual name="cylinder_036"><origin xyz="4.259756 1.051382 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.327764" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_036"><origin xyz="4.259756 1.051382 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.327764" length="0.5"/></geometry></collision>
+    <visual name="box_037"><origin xyz="7.016334 5.76187 0.25" rpy="0 0 0"/><geometry><box size="0.572044 0.320828 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_037"><origin xyz="7.016334 5.76187 0.25" rpy="0 0 0"/><geometry><box size="0.572044 0.320828 0.5"/></geometry></collision>
+    <visual name="cylinder_038"><origin xyz="3.221508 8.702844 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.259189" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_038"><origin xyz="3.221508 8.702844 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.259189" length="0.5"/></geometry></collision>
+    <visual name="cylinder_039"><origin xyz="9.184215 6.662071 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.229808" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_039"><origin xyz="9.184215 6.662071 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.229808" length="0.5"/></geometry></collision>
+    <visual name="cylinder_040"><origin xyz="8.389021 7.897284 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.177966" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_040"><origin xyz="8.389021 7.897284 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.177966" length="0.5"/></geometry></collision>
+    <visual name="box_041"><origin xyz="7.024337 3.207614 0.25" rpy="0 0 0"/><geometry><box size="0.477563 0.682918 0.5"/></geometry><material name="box"/></visual>
+    <collision name="box_041"><origin xyz="7.024337 3.207614 0.25" rpy="0 0 0"/><geometry><box size="0.477563 0.682918 0.5"/></geometry></collision>
   </link>
 </robot>

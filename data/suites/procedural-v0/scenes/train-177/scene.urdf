@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- scenebench scene train-177 (clutter-v0, seed 177, hash 048d681c38b6b896) -->
+<!-- scenebench scene train-177 (clutter-v0, seed 177, hash 32f611232d295b01) -->
 <robot name="scene_train-177">
   <material name="wall"><color rgba="0.55 0.55 0.6 1"/></material>
   <material name="box"><color rgba="0.8 0.55 0.3 1"/></material>
@@ -86,5 +86,7 @@
     <collision name="cylinder_037"><origin xyz="2.35584 3.28798 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.24296" length="0.5"/></geometry></collision>
     <visual name="box_038"><origin xyz="0.821719 5.741959 0.25" rpy="0 0 0"/><geometry><box size="0.33967 0.845571 0.5"/></geometry><material name="box"/></visual>
     <collision name="box_038"><origin xyz="0.821719 5.741959 0.25" rpy="0 0 0"/><geometry><box size="0.33967 0.845571 0.5"/></geometry></collision>
+    <visual name="cylinder_039"><origin xyz="7.797316 6.36071 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.345336" length="0.5"/></geometry><material name="cylinder"/></visual>
+    <collision name="cylinder_039"><origin xyz="7.797316 6.36071 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.345336" length="0.5"/></geometry></collision>
   </link>
 </robot>
