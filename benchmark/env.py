@@ -172,12 +172,24 @@ class NavEnv(gymnasium.Env):
 
     # -- gymnasium API -----------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
-        """Starts an episode: the suite's fixed episode ``options["episode"]``, or a random one from ``seed``."""
+        """Starts an episode: the suite's fixed episode ``options["episode"]``, a custom one given as
+        ``options={"start": (x, y, yaw), "goal": (x, y)}`` (m, rad), or a random one drawn from ``seed``."""
         super().reset(seed=seed)
         self._reset_seed = seed
         self._close_logger()
         options = options or {}
-        if "episode" in options:
+        if "start" in options or "goal" in options:
+            try:
+                start = tuple(float(v) for v in options["start"])
+                goal = tuple(float(v) for v in options["goal"])
+            except (KeyError, TypeError, ValueError):
+                raise WorldError(
+                    f"custom episode options {options!r} need start (x, y, yaw) and goal (x, y) in metres/radians"
+                ) from None
+            if len(start) != 3 or len(goal) != 2 or not all(math.isfinite(v) for v in start + goal):
+                raise WorldError(f"custom episode start {start!r} / goal {goal!r} must be finite (x, y, yaw) / (x, y)")
+            self._episode = Episode(-1, start, goal)  # type: ignore[arg-type]
+        elif "episode" in options:
             k = options["episode"]
             if not (isinstance(k, (int, np.integer)) and 0 <= k < len(self.fixed_episodes)):
                 raise WorldError(

@@ -45,6 +45,7 @@ __all__ = [
     "get_suite_spec",
     "load_suite",
     "suite_dir",
+    "write_suite",
 ]
 
 SUITE_FORMAT_VERSION = 1
@@ -207,20 +208,83 @@ def build_scene(spec: SceneSpec, suite: SuiteSpec, out: Path) -> tuple[Scene, li
     """Generates, exports and draws the episodes of one scene of a suite into ``out``."""
     family = get_family(spec.family)
     scene = generate_scene(family.id, dict(spec.overrides), seed=spec.seed, scene_id=spec.id)
+    return scene, write_scene_with_episodes(scene, out, suite.episodes_per_scene, [spec.seed, 1], suite.robot_radius)
+
+
+def write_scene_with_episodes(
+    scene: Scene, out: Path, count: int, rng_seed: list[int], robot_radius: float = 0.15
+) -> list[Episode]:
+    """Exports ``scene`` into ``out`` and writes ``count`` fixed episodes drawn from ``default_rng(rng_seed)``."""
     export_scene(scene, out)
     grid = load_map(out / "map.yaml").grid
-    params = {"robot_radius": suite.robot_radius, "margin": 0.05, "min_distance": 1.0, "rng": [spec.seed, 1]}
+    params = {"robot_radius": robot_radius, "margin": 0.05, "min_distance": 1.0, "rng": list(rng_seed)}
     episodes = sample_episodes(
         grid,
-        suite.episodes_per_scene,
-        np.random.default_rng([spec.seed, 1]),
+        count,
+        np.random.default_rng(rng_seed),
         height_m=scene.height_m,
-        robot_radius=suite.robot_radius,
+        robot_radius=robot_radius,
         margin=0.05,
         min_distance=1.0,
     )
     (out / "episodes.json").write_text(episodes_to_json(episodes, scene.id, scene.content_hash, params))
-    return scene, episodes
+    return episodes
+
+
+def _write_suite_json(out: Path, spec: SuiteSpec, hashes: dict[str, dict[str, str]]) -> None:
+    data = {"format_version": SUITE_FORMAT_VERSION, **spec.spec_dict(), "hashes": hashes}
+    data["suite_hash"] = hashlib.sha256(json.dumps(hashes, sort_keys=True).encode()).hexdigest()[:16]
+    (out / "suite.json").write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
+
+
+def _scene_hashes(scene: Scene, folder: Path) -> dict[str, str]:
+    return {
+        "scene": scene.content_hash,
+        "episodes": hashlib.sha256((folder / "episodes.json").read_bytes()).hexdigest()[:16],
+    }
+
+
+def write_suite(
+    folder: str | os.PathLike[str],
+    name: str,
+    scenes: Iterable[Scene],
+    episodes_per_scene: int = 20,
+    seed: int = 0,
+    robot_radius: float = 0.15,
+    description: str = "",
+) -> Path:
+    """Writes a suite of your own scenes (hand-built, generated or from maps) that :func:`load_suite` opens.
+
+    Episodes of the i-th scene are drawn from ``numpy.random.default_rng([seed, i, 1])``.
+
+    Returns:
+        The suite folder.
+    """
+    out = Path(folder)
+    scenes = list(scenes)
+    ids = [sc.id for sc in scenes]
+    if len(set(ids)) != len(ids) or not scenes:
+        raise SuiteError(f"suite {name!r} needs at least one scene and unique scene ids, got {ids}")
+    specs = tuple(SceneSpec(sc.id, sc.family, dict(sc.params), sc.seed if sc.seed is not None else -1) for sc in scenes)
+    spec = SuiteSpec(
+        name,
+        description or f"custom suite of {len(scenes)} scenes",
+        episodes_per_scene,
+        specs,
+        robot_radius=robot_radius,
+    )
+    hashes = {}
+    for i, scene in enumerate(scenes):
+        scene_out = out / "scenes" / scene.id
+        try:
+            write_scene_with_episodes(scene, scene_out, episodes_per_scene, [seed, i, 1], robot_radius)
+        except OSError as err:
+            raise SuiteError(
+                f"cannot write suite folder {str(out)!r} ({err.strerror}); choose a writable folder"
+            ) from None
+        hashes[scene.id] = _scene_hashes(scene, scene_out)
+    _write_suite_json(out, spec, hashes)
+    return out
 
 
 def build_suite(
@@ -254,12 +318,9 @@ def build_suite(
     for scene_spec in tqdm(specs, desc=f"building {name}", unit="scene", disable=not progress or len(specs) < 2):
         scene_out = out / "scenes" / scene_spec.id
         scene, _ = build_scene(scene_spec, spec, scene_out)
-        episodes_hash = hashlib.sha256((scene_out / "episodes.json").read_bytes()).hexdigest()[:16]
-        hashes[scene.id] = {"scene": scene.content_hash, "episodes": episodes_hash}
+        hashes[scene.id] = _scene_hashes(scene, scene_out)
     if wanted is None:
-        data = {"format_version": SUITE_FORMAT_VERSION, **spec.spec_dict(), "hashes": hashes}
-        data["suite_hash"] = hashlib.sha256(json.dumps(hashes, sort_keys=True).encode()).hexdigest()[:16]
-        (out / "suite.json").write_text(json.dumps(data, indent=1, sort_keys=True) + "\n")
+        _write_suite_json(out, spec, hashes)
     return out
 
 

@@ -6,7 +6,8 @@
 
 Registered names: ``local_map`` (M, Eqs. 9-10), the comparison inputs of Sec. VI-A ``dense``, ``sparse``,
 ``minpool``, ``ipaprec``, the vector parts ``goal_vector`` (V_g) and ``velocity_vector`` (V_a), and the ablation
-inputs of Sec. VI-B ``local_map_va``, ``local_map_op_vg_va``, ``local_map_o_vg``. The TD3 critic's fused input
+inputs of Sec. VI-B ``local_map_va``, ``local_map_op_vg_va``, ``local_map_o_vg``, and ``scan`` (the raw scan
+in metres, for classic planners). The TD3 critic's fused input
 (M, M_a) is :func:`local_map_action`.
 """
 
@@ -21,6 +22,7 @@ from benchmark.observations.base import Observation, SensorFrame, setting_names
 from benchmark.observations.dense import Dense
 from benchmark.observations.local_map import LocalMap, local_map_action
 from benchmark.observations.minpool import IpaPRec, Minpool
+from benchmark.observations.scan import Scan
 from benchmark.observations.sparse import Sparse
 from benchmark.observations.vectors import GoalVector, VelocityVector
 
@@ -34,6 +36,7 @@ __all__ = [
     "LocalMapVa",
     "Minpool",
     "Observation",
+    "Scan",
     "SensorFrame",
     "Sparse",
     "VelocityVector",
@@ -55,6 +58,7 @@ _REGISTRY: dict[str, type] = {
         LocalMapVa,
         LocalMapOpVgVa,
         LocalMapOVg,
+        Scan,
     )
 }
 
