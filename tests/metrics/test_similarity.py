@@ -28,7 +28,7 @@ from metrics.similarity import (
 )
 
 TOL = 1e-5
-MAPS = Path(__file__).resolve().parents[3] / "shared" / "maps"
+MAPS = Path(__file__).resolve().parents[1] / "data" / "maps"  # real map_server maps (README there)
 BACKENDS = _matching.correlation_backends(torch.device("cpu"))
 
 

@@ -15,10 +15,7 @@ from metrics.errors import ScenebenchError
 from scenegen.errors import MapFormatError
 from scenegen.mapio import OccupancyMap, load_map, save_map
 
-MAPS = Path("/work/shared/maps")
-if not MAPS.is_dir():  # the repo-relative copy, when the shared folder is not mounted
-    MAPS = Path(__file__).resolve().parents[3] / "shared" / "maps"
-needs_maps = pytest.mark.skipif(not (MAPS / "tb3_world.yaml").is_file(), reason="shared real maps not available")
+MAPS = Path(__file__).resolve().parents[1] / "data" / "maps"  # real map_server maps (README there)
 
 YAML_KEYS = ["image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"]
 
@@ -138,7 +135,6 @@ def test_bare_png_loads_with_map_server_defaults(tmp_path: Path) -> None:
 # ------------------------------------------------------------------------------------------------ real ROS maps
 
 
-@needs_maps
 @pytest.mark.parametrize(
     ("name", "shape", "unknown_205"),
     [
@@ -174,7 +170,6 @@ def test_real_maps_match_independent_reading(name: str, shape: tuple[int, int], 
         np.testing.assert_array_equal(occ.grid, (img == 0).astype(np.uint8))
 
 
-@needs_maps
 def test_real_bare_pgm_equals_its_yaml(tmp_path: Path) -> None:
     a = load_map(MAPS / "tb3_world.yaml")
     b = load_map(MAPS / "tb3_world.pgm")
@@ -183,7 +178,6 @@ def test_real_bare_pgm_equals_its_yaml(tmp_path: Path) -> None:
     assert b.origin == (0.0, 0.0, 0.0) and b.resolution == 0.05
 
 
-@needs_maps
 def test_mode_absent_equals_trinary(tmp_path: Path) -> None:
     shutil.copy(MAPS / "tb3_world.pgm", tmp_path / "w.pgm")
     absent = load_map(write_yaml(tmp_path / "absent.yaml", "w.pgm", origin=[-10.0, -10.0, 0.0]))
@@ -196,7 +190,6 @@ def test_mode_absent_equals_trinary(tmp_path: Path) -> None:
     assert absent.origin == reference.origin
 
 
-@needs_maps
 def test_absolute_and_relative_image_paths(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     reference = load_map(MAPS / "depot.yaml")
     (tmp_path / "images").mkdir()

@@ -14,7 +14,7 @@ from scenegen.export import load_grid
 from scenegen.suites import DATA_DIR
 
 SCENES = DATA_DIR / "suites" / "paper12-v0" / "scenes"
-SHARED_MAPS = Path(__file__).resolve().parents[3] / "shared" / "maps"
+SHARED_MAPS = Path(__file__).resolve().parents[1] / "data" / "maps"  # real map_server maps (README there)
 
 
 def run_json(capsys: pytest.CaptureFixture[str], argv: list[str]) -> dict:
