@@ -10,7 +10,7 @@ TORCH ?= torch==2.13.0
 $(BIN)/scenebench: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet "$(TORCH)" -e ".[dev]"
+	$(BIN)/pip install --quiet "$(TORCH)" -e ".[dev,ray]"
 	touch $(BIN)/scenebench
 
 setup: $(BIN)/scenebench

@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from metrics.errors import ScenebenchError
+from benchmark import cli as benchmark_cli
 from scenegen import cli as scenegen_cli
 from scenegen.suites import build_suite
 
@@ -45,6 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
     scenegen_cli.register_similarity(sub)
+    benchmark_cli.register(sub)
     return parser
 
 

@@ -244,6 +244,12 @@ class NavEnv(gymnasium.Env):
             self._close_logger()
         return obs, float(sum(terms.values())), terminated, truncated, info
 
+    def end_episode(self, outcome: Mapping[str, Any]) -> None:
+        """Ends the current episode from outside (e.g. the policy failed): logs ``outcome`` and finishes the log."""
+        if self._logger is not None:
+            self._logger.log_outcome(dict(outcome), self.world.time)
+        self._close_logger()
+
     def parse_action(self, action: Any) -> tuple[float, float]:
         """(v m/s, w rad/s) from an action of this env's space; TD3 actions are clipped to the box."""
         if self.action_kind == "dqn":

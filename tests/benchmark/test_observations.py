@@ -426,7 +426,7 @@ def test_ablation_inputs_are_local_map_channels_plus_vectors() -> None:
 
 
 def frames_for(name: str, rng: np.random.Generator, count: int) -> list[SensorFrame]:
-    if name == "dense":
+    if name in ("dense", "scan"):
         return [random_frame(rng, beams=360) for _ in range(count)]
     if name == "sparse":
         # sparse needs beams near -90..90 deg: full-circle scans with at least 18 beams

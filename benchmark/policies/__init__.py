@@ -1,0 +1,138 @@
+"""Policies by id: the baselines (``apf``, ``dwa``, ``straight``, ``random``), ``prefix:ARG`` loaders registered by
+other modules (the DRL agents add ``dqn:AGENT_DIR`` and ``td3:AGENT_DIR``), ``module:factory``, or a Python file
+``path/to/policy.py[:factory]`` (factory default ``make_policy``).
+
+A factory is called with the keyword arguments given to :func:`load_policy` and returns an object satisfying
+:class:`benchmark.policies.base.Policy`.
+"""
+
+from __future__ import annotations
+
+import difflib
+import importlib
+import importlib.util
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from benchmark.errors import BenchmarkError
+from benchmark.policies.base import EpisodeInfo, ObservationSpec, Policy
+
+__all__ = [
+    "EpisodeInfo",
+    "ObservationSpec",
+    "Policy",
+    "PolicyLoadError",
+    "load_policy",
+    "policy_ids",
+    "register_policy",
+    "register_policy_prefix",
+]
+
+
+class PolicyLoadError(BenchmarkError, ValueError):
+    """A policy id, module, file or factory that cannot be loaded, or an object that is not a policy."""
+
+
+_REGISTRY: dict[str, str | Callable[..., Any]] = {
+    "apf": "benchmark.policies.apf:make_apf",
+    "dwa": "benchmark.policies.dwa:make_dwa",
+    "straight": "benchmark.policies.simple:make_straight",
+    "random": "benchmark.policies.simple:make_random",
+}
+_PREFIXES: dict[str, str | Callable[..., Any]] = {}
+
+
+def register_policy(name: str, factory: str | Callable[..., Any]) -> None:
+    """Registers a policy id for a factory (a callable or a ``module:factory`` string, imported on use)."""
+    _REGISTRY[name] = factory
+
+
+def register_policy_prefix(prefix: str, loader: str | Callable[..., Any]) -> None:
+    """Registers ``prefix:ARG`` ids; ``loader(ARG, **kwargs)`` returns the policy."""
+    _PREFIXES[prefix] = loader
+
+
+def policy_ids() -> list[str]:
+    """Registered ids and ``prefix:`` forms."""
+    return sorted(_REGISTRY) + sorted(f"{p}:ARG" for p in _PREFIXES)
+
+
+def _resolve(target: str | Callable[..., Any], what: str) -> Callable[..., Any]:
+    if callable(target):
+        return target
+    module_name, _, attr = target.partition(":")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as err:
+        raise PolicyLoadError(f"cannot import module {module_name!r} for {what} ({err})") from None
+    try:
+        return getattr(module, attr or "make_policy")
+    except AttributeError:
+        raise PolicyLoadError(f"module {module_name!r} has no factory {attr or 'make_policy'!r} ({what})") from None
+
+
+def _from_file(path: Path, attr: str) -> Callable[..., Any]:
+    name = f"scenebench_user_policy_{abs(hash(path.resolve()))}"
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise PolicyLoadError(f"cannot load policy file {str(path)!r}; give a .py file")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # lets dataclasses and pickling inside the file resolve their module
+    try:
+        spec.loader.exec_module(module)
+    except Exception as err:
+        raise PolicyLoadError(f"policy file {str(path)!r} raised on import: {type(err).__name__}: {err}") from None
+    try:
+        return getattr(module, attr)
+    except AttributeError:
+        raise PolicyLoadError(f"policy file {str(path)!r} defines no factory {attr!r}") from None
+
+
+def load_policy(spec: str, **kwargs: Any) -> Policy:
+    """The policy named by ``spec`` (see the module docstring), built with ``kwargs``.
+
+    Raises:
+        PolicyLoadError: unknown id (the nearest is suggested), unimportable module or file, a factory that
+            raises, or a result without ``observation`` and ``act``.
+    """
+    if spec in _REGISTRY:
+        factory, args = _resolve(_REGISTRY[spec], f"policy {spec!r}"), ()
+    elif ":" in spec and spec.split(":", 1)[0] in _PREFIXES:
+        prefix, arg = spec.split(":", 1)
+        factory, args = _resolve(_PREFIXES[prefix], f"policy prefix {prefix!r}"), (arg,)
+    else:
+        path_part, _, attr = spec.partition(".py:") if ".py:" in spec else (spec, "", "")
+        path = Path(path_part + ".py" if attr else path_part)
+        if path.suffix == ".py":
+            if not path.is_file():
+                raise PolicyLoadError(f"policy file {str(path)!r} does not exist")
+            factory, args = _from_file(path, attr or "make_policy"), ()
+        elif ":" in spec:
+            factory, args = _resolve(spec, f"policy {spec!r}"), ()
+        else:
+            near = difflib.get_close_matches(spec, list(_REGISTRY), n=1, cutoff=0.4)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            raise PolicyLoadError(
+                f"unknown policy {spec!r}{hint} (ids: {', '.join(policy_ids())}; or module:factory, or path/to/file.py)"
+            )
+    try:
+        policy = factory(*args, **kwargs)
+    except BenchmarkError:
+        raise
+    except Exception as err:
+        raise PolicyLoadError(f"policy factory for {spec!r} raised {type(err).__name__}: {err}") from None
+    check_policy(policy, spec)
+    return policy
+
+
+def check_policy(policy: Any, spec: str = "policy") -> None:
+    """Raises PolicyLoadError unless ``policy`` has an ObservationSpec ``observation`` and a callable ``act``."""
+    if not callable(getattr(policy, "act", None)):
+        raise PolicyLoadError(f"{spec} built {type(policy).__name__}, which has no act(observation) -> (v, w) method")
+    if not isinstance(getattr(policy, "observation", None), ObservationSpec):
+        raise PolicyLoadError(
+            f"{spec} built {type(policy).__name__}, whose .observation is not a benchmark.policies.ObservationSpec;"
+            " declare e.g. observation = ObservationSpec('local_map')"
+        )

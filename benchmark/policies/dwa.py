@@ -1,0 +1,281 @@
+"""Dynamic window approach (Fox, Burgard and Thrun 1997) on the LiDAR scan: the ``dwa`` baseline.
+
+Each call:
+
+1. Dynamic window: the (v, w) reachable within one control period ``dt`` from the current velocity (the
+   observation's ``velocity``) under the acceleration limits, intersected with [0, v_max] x [-w_max, w_max].
+2. A ``v_samples x w_samples`` grid over the window; each (v, w) is a circular arc held for ``horizon`` s.
+3. Against every LiDAR endpoint (a point in the robot frame; max-range beams carry none), in closed form and
+   vectorised over arcs x points: the distance travelled along the arc until the disc of radius
+   ``r + margin`` first touches a point, and the smallest surface distance between the swept arc and any point.
+4. Arcs that touch a point within the horizon, or cannot stop before it (``dist < v dt + v^2 / (2 accel_v)``,
+   Fox et al.'s admissible velocities), are discarded. Turning in place is always admissible (a disc).
+5. Score = ``heading_weight * (1 - |goal bearing at the arc's end| / pi)``
+   ``+ clearance_weight * min(clearance, clearance_cap) / clearance_cap + speed_weight * v / v_max``;
+   the best arc's (v, w) is the command. When no arc is admissible it brakes as hard as the window allows,
+   turning with the clearest arc's w.
+
+DWA is a local method: it commits to the best arc of the next ``horizon`` seconds and can be trapped where all
+arcs towards the goal are blocked (a dead end, a U-shaped obstacle), as the paper's comparison shows.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from benchmark.policies.base import EpisodeInfo
+from benchmark.policies.errors import PolicyError, config_from_params
+from benchmark.policies.simple import DEFAULT_EPISODE, check_positive, robot_limits, scan_spec
+
+__all__ = ["DWA", "DWAConfig", "Window", "make_dwa"]
+
+TWO_PI = 2 * math.pi
+
+
+@dataclass(frozen=True)
+class DWAConfig:
+    """Parameters of the dynamic window.
+
+    Attributes:
+        accel_v: Linear acceleration (and braking) limit, m/s^2; the window spans +-accel_v * dt around v.
+        accel_w: Angular acceleration limit, rad/s^2; the window spans +-accel_w * dt around w.
+        v_samples: Samples of v in the window.
+        w_samples: Samples of w in the window.
+        horizon: s; each arc is simulated this long.
+        heading_weight: Weight of the goal-bearing term.
+        clearance_weight: Weight of the clearance term.
+        speed_weight: Weight of the forward-speed term.
+        clearance_cap: m; clearances above this score as this (the term saturates).
+        margin: m added to the robot radius in the collision check.
+        v_max: m/s cap on the forward speed; None uses the robot's v_max (from the episode, 0.25 by default).
+        w_max: rad/s cap on the turn rate; None uses the robot's w_max (1.0 by default).
+        beams: LiDAR beams of the observation.
+        range_max: LiDAR range, m; beams at this range carry no return.
+    """
+
+    accel_v: float = 1.0
+    accel_w: float = 5.0
+    v_samples: int = 11
+    w_samples: int = 21
+    horizon: float = 1.5
+    heading_weight: float = 1.0
+    clearance_weight: float = 0.4
+    speed_weight: float = 0.3
+    clearance_cap: float = 0.5
+    margin: float = 0.03
+    v_max: float | None = None
+    w_max: float | None = None
+    beams: int = 360
+    range_max: float = 3.5
+
+    def __post_init__(self) -> None:
+        check_positive(
+            "dwa",
+            accel_v=self.accel_v,
+            accel_w=self.accel_w,
+            horizon=self.horizon,
+            clearance_cap=self.clearance_cap,
+            v_max=self.v_max,
+            w_max=self.w_max,
+            range_max=self.range_max,
+        )
+        for name in ("v_samples", "w_samples"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+                raise PolicyError(f"dwa: parameter {name}={value!r} must be an integer >= 1")
+        weights = (self.heading_weight, self.clearance_weight, self.speed_weight)
+        if not all(math.isfinite(x) and x >= 0 for x in weights) or self.margin < 0:
+            raise PolicyError(f"dwa: weights {weights} and margin {self.margin} must be finite and >= 0")
+
+
+@dataclass(frozen=True)
+class Window:
+    """The dynamic window: velocities reachable within one control period.
+
+    Attributes:
+        v_lo: m/s.
+        v_hi: m/s.
+        w_lo: rad/s.
+        w_hi: rad/s.
+    """
+
+    v_lo: float
+    v_hi: float
+    w_lo: float
+    w_hi: float
+
+
+class DWA:
+    """Dynamic-window policy on the ``scan`` observation; see the module docstring for the algorithm."""
+
+    def __init__(self, config: DWAConfig | None = None) -> None:
+        self.config = config or DWAConfig()
+        self.observation = scan_spec(self.config.beams, self.config.range_max)
+        self.reset(DEFAULT_EPISODE)
+
+    def reset(self, episode: EpisodeInfo) -> None:
+        """Starts an episode: reads the robot's limits, radius and control period."""
+        self._v_max, self._w_max = robot_limits(episode, self.config.v_max, self.config.w_max)
+        self._radius = float(episode.robot_radius)
+        self._dt = float(episode.control_period)
+
+    def window(self, velocity: tuple[float, float]) -> Window:
+        """The dynamic window around the current (v m/s, w rad/s)."""
+        cfg = self.config
+        v0, w0 = (float(x) for x in velocity)
+        v_hi = min(self._v_max, v0 + cfg.accel_v * self._dt)
+        w_hi = min(self._w_max, w0 + cfg.accel_w * self._dt)
+        w_lo = max(-self._w_max, w0 - cfg.accel_w * self._dt)
+        # A current velocity outside the limits (limits changed) collapses the window onto the nearest limit.
+        v_lo = min(max(0.0, v0 - cfg.accel_v * self._dt), max(v_hi, 0.0))
+        return Window(v_lo, max(v_hi, 0.0), min(w_lo, w_hi), max(w_lo, w_hi))
+
+    def evaluate(self, observation: dict[str, Any]) -> dict[str, np.ndarray]:
+        """Every sampled arc and its terms, for inspection and plots.
+
+        Returns:
+            Arrays of shape (A,) for A = v_samples * w_samples arcs: ``v`` m/s, ``w`` rad/s, ``distance`` m
+            travelled before first contact (inf: none), ``clearance`` m (smallest surface distance along the
+            arc), ``admissible`` bool, ``heading``, ``clear``, ``speed`` (terms in [0, 1]) and ``score``.
+        """
+        cfg = self.config
+        win = self.window(observation["velocity"])
+        v, w = (
+            g.ravel()
+            for g in np.meshgrid(
+                np.linspace(win.v_lo, win.v_hi, cfg.v_samples),
+                np.linspace(win.w_lo, win.w_hi, cfg.w_samples),
+                indexing="ij",
+            )
+        )
+        ranges = np.asarray(observation["ranges"], dtype=np.float64)
+        angles = np.asarray(observation["angles"], dtype=np.float64)
+        reach = win.v_hi * cfg.horizon + self._radius + cfg.margin + cfg.clearance_cap
+        keep = (ranges < cfg.range_max - 1e-3) & (ranges < reach)
+        px, py, rng = ranges[keep] * np.cos(angles[keep]), ranges[keep] * np.sin(angles[keep]), ranges[keep]
+        distance, clearance = arc_distances(v, w, px, py, rng, self._radius, cfg.margin, cfg.horizon)
+        clearance = np.minimum(clearance, cfg.clearance_cap)
+        stopping = v * self._dt + v**2 / (2 * cfg.accel_v)
+        admissible = (distance >= v * cfg.horizon) & (distance >= stopping)
+        d, alpha = (float(x) for x in observation["goal"])
+        heading = 1.0 - np.abs(goal_bearing_after(v, w, cfg.horizon, d, alpha)) / math.pi
+        clear = clearance / cfg.clearance_cap
+        speed = v / self._v_max if self._v_max > 0 else np.zeros_like(v)
+        score = cfg.heading_weight * heading + cfg.clearance_weight * clear + cfg.speed_weight * speed
+        return {
+            "v": v,
+            "w": w,
+            "distance": distance,
+            "clearance": clearance,
+            "admissible": admissible,
+            "heading": heading,
+            "clear": clear,
+            "speed": speed,
+            "score": score,
+        }
+
+    def act(self, observation: dict[str, Any]) -> tuple[float, float]:
+        """(v m/s, w rad/s): the best admissible arc of the dynamic window."""
+        arcs = self.evaluate(observation)
+        if arcs["admissible"].any():
+            best = int(np.argmax(np.where(arcs["admissible"], arcs["score"], -np.inf)))
+            return float(arcs["v"][best]), float(arcs["w"][best])
+        slowest = arcs["v"] == arcs["v"].min()
+        best = int(np.argmax(np.where(slowest, arcs["clearance"], -np.inf)))
+        return float(arcs["v"][best]), float(arcs["w"][best])
+
+
+def arc_distances(
+    v: np.ndarray,
+    w: np.ndarray,
+    px: np.ndarray,
+    py: np.ndarray,
+    ranges: np.ndarray,
+    radius: float,
+    margin: float,
+    horizon: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Closed-form collision distance and clearance of circular arcs against points, vectorised (A arcs x M points).
+
+    The robot starts at the origin facing +x and drives (v, w) for ``horizon`` s. Arcs with w < 0 are mirrored
+    (y -> -y) onto w > 0, whose centre is (0, R), R = v / |w|; a point at distance rho from the centre and angle
+    phi (around the centre, from the start, in the direction of motion) is touched by the disc of radius
+    ``re = radius + margin`` on the arc angles phi +- acos((R^2 + rho^2 - re^2) / (2 R rho)) (law of cosines).
+
+    Args:
+        v: (A,) m/s, >= 0.
+        w: (A,) rad/s.
+        px: (M,) m, points ahead (+x) in the robot frame.
+        py: (M,) m, points to the left (+y).
+        ranges: (M,) m, the points' distances from the robot's centre.
+        radius: Robot radius, m.
+        margin: Safety margin added to the radius for contact, m.
+        horizon: s.
+
+    Returns:
+        ``distance`` (A,) m travelled along the arc before the first contact (inf when none on the circle, and
+        for turning in place); ``clearance`` (A,) m, the smallest distance from the robot's surface (radius
+        without margin) to a point over the arc's first ``horizon`` seconds (inf without points).
+    """
+    a = len(v)
+    if len(px) == 0:
+        return np.full(a, np.inf), np.full(a, np.inf)
+    # float32 and hand-written wraps (np.mod and np.hypot are several times slower) keep 231 arcs x 360 points
+    # well under a millisecond; float32 errors (~1e-6 m) are far below the scan's own resolution.
+    f32 = np.float32
+    v32 = v.astype(f32)
+    sign = np.where(w < 0, -1.0, 1.0).astype(f32)[:, None]
+    wa = np.maximum(np.abs(w), 1e-3).astype(f32)  # R <= 250 m: within 0.5 mm of a line over 0.5 m of travel
+    big_r = (v32 / wa)[:, None]
+    sweep = (wa * f32(horizon))[:, None]
+    x = px.astype(f32)[None, :]
+    y = sign * py.astype(f32)[None, :]
+    dy = y - big_r
+    rho = np.sqrt(x * x + dy * dy)
+    gap = rho - big_r
+    re = f32(radius + margin)
+    touches = np.abs(gap) < re
+    # 1 - cos(half) = (re^2 - gap^2) / (2 R rho), written without the cancellation of R^2 + rho^2 - re^2 at large R.
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (re * re - gap * gap) / (f32(4) * big_r * rho)
+    half = f32(2) * np.arcsin(np.sqrt(np.clip(t, 0.0, 1.0)))
+    phi = np.arctan2(dy, x) + f32(math.pi / 2)
+    phi += f32(TWO_PI) * (phi < 0)
+    first = phi - half
+    # The contact interval [phi - half, phi + half] holds the start: the point is already inside the margin and
+    # blocks only arcs that move towards it (it lies ahead, x > 0).
+    inside = (first <= 0) | (phi + half >= f32(TWO_PI))
+    first = np.where(touches, np.where(inside, np.where(x > 0, f32(0), f32(np.inf)), first), f32(np.inf))
+    with np.errstate(invalid="ignore"):
+        distance = (big_r[:, 0] * first.min(axis=1)).astype(np.float64)
+    distance[(v <= 1e-9) | np.isnan(distance)] = np.inf
+    # Clearance: points whose angle lies in the swept part are nearest to the arc itself, others to an end.
+    end_x, end_y = big_r * np.sin(sweep), big_r * (f32(1) - np.cos(sweep))
+    ex, ey = x - end_x, y - end_y
+    to_end = np.sqrt(ex * ex + ey * ey)
+    nearest = np.where(phi <= sweep, np.abs(gap), np.minimum(ranges.astype(f32)[None, :], to_end))
+    clearance = nearest.min(axis=1).astype(np.float64) - radius
+    return distance, clearance
+
+
+def goal_bearing_after(v: np.ndarray, w: np.ndarray, horizon: float, d: float, alpha: float) -> np.ndarray:
+    """(A,) rad: bearing of the goal (d m, alpha rad in the robot frame) from the pose after each arc, in [-pi, pi]."""
+    theta = w * horizon
+    wa = np.where(np.abs(w) < 1e-6, 1e-6, w)
+    ex = np.where(np.abs(w) < 1e-6, v * horizon, v / wa * np.sin(theta))
+    ey = np.where(np.abs(w) < 1e-6, 0.0, v / wa * (1.0 - np.cos(theta)))
+    bearing = np.arctan2(d * math.sin(alpha) - ey, d * math.cos(alpha) - ex) - theta
+    return np.mod(bearing + math.pi, TWO_PI) - math.pi
+
+
+def make_dwa(**params: Any) -> DWA:
+    """A ``dwa`` policy; ``params`` are :class:`DWAConfig` fields.
+
+    Raises:
+        PolicyError: an unknown parameter or an invalid value.
+    """
+    return DWA(config_from_params("dwa", DWAConfig, params))

@@ -1,0 +1,125 @@
+"""One row per episode: the results journal, its tables and the per-scene summary.
+
+``episodes.jsonl`` is the journal: the runner appends one JSON line per finished episode with a single
+``write`` + ``fsync`` (O_APPEND), so a killed run keeps every episode it finished and at worst leaves a torn last
+line, which readers ignore. ``episodes.parquet`` and ``episodes.csv`` are snapshots of the journal, rewritten
+atomically (temporary file + rename) as the run goes and at its end. Columns: DESIGN.md section 5, plus ``error``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from metrics.stats import wilson_interval
+
+__all__ = ["COLUMNS", "append_row", "read_journal", "summarize", "write_tables"]
+
+COLUMNS = (
+    "suite", "scene", "episode", "policy", "seed", "outcome", "time_s", "path_length_m", "optimal_length_m",
+    "spl", "barn_score", "min_clearance_m", "mean_abs_w", "steps", "mcap", "error",
+)  # fmt: skip
+OUTCOMES = ("success", "collision", "timeout", "error")
+JOURNAL = "episodes.jsonl"
+
+
+def append_row(run_dir: Path, row: Mapping[str, Any]) -> None:
+    """Appends one episode row to the journal atomically (one write of one line, then fsync)."""
+    line = (json.dumps({k: row[k] for k in COLUMNS}, allow_nan=True) + "\n").encode()
+    fd = os.open(run_dir / JOURNAL, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    try:
+        os.write(fd, line)
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def read_journal(run_dir: Path) -> list[dict[str, Any]]:
+    """Rows of the journal in order, skipping a torn last line; the last row per (scene, episode) wins."""
+    path = run_dir / JOURNAL
+    if not path.exists():
+        return []
+    rows: dict[tuple[str, int], dict[str, Any]] = {}
+    with open(path, "rb") as fh:
+        for raw in fh:
+            if not raw.endswith(b"\n"):
+                break  # torn final write of a killed run
+            try:
+                row = json.loads(raw)
+            except json.JSONDecodeError:
+                continue
+            rows[(row["scene"], int(row["episode"]))] = row
+    return list(rows.values())
+
+
+def to_frame(rows: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
+    """Rows as a DataFrame with the fixed columns, sorted by (scene, episode)."""
+    frame = pd.DataFrame(list(rows), columns=list(COLUMNS))
+    if frame.empty:
+        return frame
+    frame = frame.astype({"episode": "int64", "seed": "int64", "steps": "int64"})
+    for col in ("time_s", "path_length_m", "optimal_length_m", "spl", "barn_score", "min_clearance_m", "mean_abs_w"):
+        frame[col] = frame[col].astype("float64")
+    return frame.sort_values(["scene", "episode"], kind="stable").reset_index(drop=True)
+
+
+def _atomic(path: Path, write) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    write(tmp)
+    os.replace(tmp, path)
+
+
+def write_tables(run_dir: Path) -> pd.DataFrame:
+    """Rewrites ``episodes.parquet`` and ``episodes.csv`` from the journal; returns the table."""
+    frame = to_frame(read_journal(run_dir))
+    _atomic(run_dir / "episodes.parquet", lambda p: frame.to_parquet(p, index=False))
+    _atomic(run_dir / "episodes.csv", lambda p: frame.to_csv(p, index=False))
+    return frame
+
+
+def summarize(frame: pd.DataFrame) -> pd.DataFrame:
+    """Per (policy, scene): episodes, SR with its Wilson 95% interval, SPL, BARN score, collision, timeout and
+    error rates, and mean time of successful episodes (s)."""
+    out = []
+    for (policy, scene), group in frame.groupby(["policy", "scene"], sort=True):
+        n = len(group)
+        wins = int((group["outcome"] == "success").sum())
+        low, high = wilson_interval(wins, n)
+        success_time = group.loc[group["outcome"] == "success", "time_s"]
+        out.append(
+            {
+                "policy": policy,
+                "scene": scene,
+                "episodes": n,
+                "sr": wins / n,
+                "sr_low": low,
+                "sr_high": high,
+                "spl": float(group["spl"].mean()),
+                "barn": float(group["barn_score"].mean()),
+                "collision": float((group["outcome"] == "collision").mean()),
+                "timeout": float((group["outcome"] == "timeout").mean()),
+                "error": float((group["outcome"] == "error").mean()),
+                "mean_time_s": float(success_time.mean()) if len(success_time) else math.nan,
+            }
+        )
+    return pd.DataFrame(out)
+
+
+def format_summary(summary: pd.DataFrame) -> str:
+    """The summary as a fixed-width text table."""
+    lines = [
+        f"{'policy':14s} {'scene':10s} {'n':>4s} {'SR':>6s} {'95% CI':>13s} {'SPL':>6s} {'BARN':>6s} "
+        f"{'coll':>6s} {'tout':>6s} {'err':>5s} {'time_s':>7s}"
+    ]
+    for r in summary.itertuples(index=False):
+        lines.append(
+            f"{r.policy[:14]:14s} {str(r.scene)[:10]:10s} {r.episodes:4d} {r.sr:6.2f} [{r.sr_low:4.2f}, {r.sr_high:4.2f}]"
+            f" {r.spl:6.3f} {r.barn:6.3f} {r.collision:6.2f} {r.timeout:6.2f} {r.error:5.2f} {r.mean_time_s:7.1f}"
+        )
+    return "\n".join(lines)

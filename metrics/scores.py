@@ -1,0 +1,46 @@
+"""Episode scores, defined once (DESIGN.md section 5); the runner, the statistics and the leaderboard call these.
+
+* SPL (Anderson et al. 2018): S * L_opt / max(L_path, L_opt) for one episode.
+* BARN score (Perille et al. 2020, with DESIGN.md's bounds): 1[success] * OT / clip(T, 2 OT, 8 OT), where
+  OT = L_opt / v_max is the optimal time and T the episode time.
+"""
+
+from __future__ import annotations
+
+import math
+
+from metrics.errors import MetricsError
+
+__all__ = ["barn_score", "spl"]
+
+
+def spl(success: bool, optimal_length: float, path_length: float) -> float:
+    """Success weighted by path length, in [0, 1]; NaN when the optimal length is unknown (inf or NaN)."""
+    if not math.isfinite(optimal_length):
+        return math.nan
+    if optimal_length < 0 or path_length < 0:
+        raise MetricsError(f"lengths must be >= 0 m, got optimal {optimal_length!r}, path {path_length!r}")
+    if not success:
+        return 0.0
+    return optimal_length / max(path_length, optimal_length) if optimal_length > 0 else 1.0
+
+
+def barn_score(success: bool, optimal_length: float, time_s: float, v_max: float) -> float:
+    """BARN score in [0, 0.5]: 1[success] * OT / clip(T, 2 OT, 8 OT), OT = optimal_length / v_max.
+
+    Args:
+        success: Whether the episode reached the goal.
+        optimal_length: Shortest-path length, m (NaN/inf when unknown: the score is NaN).
+        time_s: Episode time, s.
+        v_max: The robot's top speed, m/s (> 0).
+    """
+    if not v_max > 0:
+        raise MetricsError(f"v_max {v_max!r} must be > 0 m/s")
+    if not math.isfinite(optimal_length):
+        return math.nan
+    if not success:
+        return 0.0
+    ot = optimal_length / v_max
+    if ot <= 0:
+        return 0.0
+    return ot / min(max(time_s, 2 * ot), 8 * ot)
