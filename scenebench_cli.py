@@ -11,8 +11,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from metrics.errors import ScenebenchError
 from benchmark import cli as benchmark_cli
+from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli
 from scenegen.suites import build_suite
 
