@@ -120,6 +120,7 @@ def format_summary(summary: pd.DataFrame) -> str:
     for r in summary.itertuples(index=False):
         lines.append(
             f"{r.policy[:14]:14s} {str(r.scene)[:10]:10s} {r.episodes:4d} {r.sr:6.2f}"
-            f" [{r.sr_low:4.2f}, {r.sr_high:4.2f}] {r.spl:6.3f} {r.barn:6.3f} {r.collision:6.2f} {r.timeout:6.2f} {r.error:5.2f} {r.mean_time_s:7.1f}"
+            f" [{r.sr_low:4.2f}, {r.sr_high:4.2f}] {r.spl:6.3f} {r.barn:6.3f} {r.collision:6.2f}"
+            f" {r.timeout:6.2f} {r.error:5.2f} {r.mean_time_s:7.1f}"
         )
     return "\n".join(lines)
