@@ -1,0 +1,175 @@
+"""The runner end to end: outcomes, misbehaving policies, kill and resume, parallel and Ray backends agree."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from benchmark.results import COLUMNS, read_journal
+from benchmark.runner import RunConfig, RunError, run
+from scenebench_cli import main
+from scenegen.scene import Obstacle, Scene
+from scenegen.suites import write_suite
+from tests.benchmark.test_world import box_room
+
+POLICY = str(Path(__file__).with_name("policies_for_tests.py"))
+
+
+@pytest.fixture(scope="module")
+def room_suite(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    corridor_room = box_room(4.0, extra=(Obstacle.box((2.0, 2.0), (0.2, 2.4), height=0.5),))
+    corridor_room = Scene("wall", corridor_room.obstacles, 4.0, 4.0)
+    return write_suite(
+        tmp_path_factory.mktemp("suite") / "rooms",
+        "rooms",
+        [box_room(4.0), corridor_room],
+        episodes_per_scene=4,
+        seed=3,
+    )
+
+
+def run_table(out: Path, **kw) -> pd.DataFrame:
+    return pd.read_parquet(run(RunConfig(out=out, **kw), progress=False) / "episodes.parquet")
+
+
+def test_driving_into_a_wall_gives_collision(room_suite: Path, tmp_path: Path) -> None:
+    table = run_table(
+        tmp_path / "run",
+        suite=str(room_suite),
+        policy=POLICY,
+        policy_kwargs={"mode": "forward"},
+        scenes=("room",),
+        time_limit_s=60.0,
+        mcap=False,
+    )
+    assert list(table.columns) == list(COLUMNS)
+    assert (table["outcome"] == "collision").all() and len(table) == 4
+    assert (table["spl"] == 0).all() and (table["barn_score"] == 0).all()
+
+
+def test_goal_seeking_policy_succeeds_in_the_empty_room_with_consistent_metrics(room_suite: Path, tmp_path: Path):
+    table = run_table(tmp_path / "run", suite=str(room_suite), policy=POLICY, scenes=("room",), time_limit_s=60.0)
+    assert (table["outcome"] == "success").all()
+    # In an empty room the inflated-grid optimum is the straight line up to the 8-connected detour (<= 8.3 %)
+    # minus the 0.25 m goal radius that the robot need not drive.
+    episodes = json.loads((room_suite / "scenes" / "room" / "episodes.json").read_text())["episodes"]
+    straight = np.array([math.dist(e["start"][:2], e["goal"]) for e in episodes])
+    assert np.all(table["optimal_length_m"] >= straight - 0.08) and np.all(table["optimal_length_m"] <= straight * 1.09)
+    assert np.all(table["path_length_m"] >= straight - 0.25 - 1e-6)
+    assert np.all((table["spl"] > 0.5) & (table["spl"] <= 1.0))
+    assert np.all(table["steps"] == np.round(table["time_s"] / 0.1))
+    for rel in table["mcap"]:
+        assert (tmp_path / "run" / rel).stat().st_size > 0
+
+
+@pytest.mark.parametrize("mode", ["raise", "hang", "nan", "shape"])
+def test_misbehaving_policies_give_error_rows_and_the_run_completes(room_suite: Path, tmp_path: Path, mode: str):
+    out = tmp_path / "run"
+    table = run_table(
+        out,
+        suite=str(room_suite),
+        policy=POLICY,
+        policy_kwargs={"mode": mode},
+        scenes=("room",),
+        episodes=2,
+        step_timeout_s=1.0,
+        time_limit_s=30.0,
+    )
+    assert list(table["outcome"]) == ["error", "error"]
+    expected = {"raise": "policy exploded", "hang": "did not answer", "nan": "non-finite", "shape": "shape"}[mode]
+    assert all(expected in e for e in table["error"])
+    assert json.loads((out / "manifest.json").read_text())["status"] == "finished"
+    # The episode's log is finished and records the error.
+    from benchmark.log import read_episode
+
+    log = read_episode(out / table["mcap"][0])
+    assert log.outcome["outcome"] == "error" and log.steps >= 3
+
+
+def test_unloadable_policy_gives_error_rows(room_suite: Path, tmp_path: Path) -> None:
+    table = run_table(
+        tmp_path / "run", suite=str(room_suite), policy=POLICY, policy_kwargs={"bogus": 1}, scenes=("room",), episodes=1
+    )
+    assert table["outcome"].tolist() == ["error"] and "failed to load" in table["error"][0]
+
+
+def test_parallel_workers_give_the_same_rows_as_one(room_suite: Path, tmp_path: Path) -> None:
+    one = run_table(tmp_path / "one", suite=str(room_suite), policy=POLICY, time_limit_s=30.0, mcap=False)
+    two = run_table(tmp_path / "two", suite=str(room_suite), policy=POLICY, time_limit_s=30.0, mcap=False, workers=2)
+    pd.testing.assert_frame_equal(one, two)
+    assert set(one["scene"]) == {"room", "wall"} and len(one) == 8
+
+
+def test_ray_backend_gives_the_same_rows_as_local(room_suite: Path, tmp_path: Path) -> None:
+    pytest.importorskip("ray", reason="CI installs the ray extra (make test)")
+    local = run_table(tmp_path / "local", suite=str(room_suite), policy=POLICY, time_limit_s=30.0, mcap=False)
+    on_ray = run_table(
+        tmp_path / "ray", suite=str(room_suite), policy=POLICY, time_limit_s=30.0, mcap=False, backend="ray", workers=2
+    )
+    pd.testing.assert_frame_equal(local, on_ray)
+
+
+def test_a_killed_run_resumes_to_the_uninterrupted_table(room_suite: Path, tmp_path: Path) -> None:
+    args = ["run", "--suite", str(room_suite), "--policy", POLICY, "--time-limit", "30", "--no-mcap"]
+    assert main([*args, "--out", str(tmp_path / "whole")]) == 0
+    whole = pd.read_parquet(tmp_path / "whole" / "episodes.parquet")
+    killed = tmp_path / "killed"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "scenebench_cli", *args, "--out", str(killed)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    deadline = time.monotonic() + 120
+    while len(read_journal(killed)) < 3 and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    partial = len(read_journal(killed))
+    assert 3 <= partial < len(whole), "the run must be killed mid-way"
+    with pytest.raises(RunError, match="--resume"):
+        run(RunConfig(suite=str(room_suite), policy=POLICY, out=killed, time_limit_s=30.0, mcap=False), progress=False)
+    assert main([*args, "--out", str(killed), "--resume"]) == 0
+    pd.testing.assert_frame_equal(pd.read_parquet(killed / "episodes.parquet"), whole)
+
+
+def test_resume_refuses_other_settings(room_suite: Path, tmp_path: Path) -> None:
+    run(
+        RunConfig(suite=str(room_suite), policy=POLICY, out=tmp_path, scenes=("room",), episodes=1, mcap=False),
+        progress=False,
+    )
+    with pytest.raises(RunError, match="seed"):
+        run(
+            RunConfig(
+                suite=str(room_suite), policy=POLICY, out=tmp_path, scenes=("room",), episodes=1, seed=9, resume=True
+            ),
+            progress=False,
+        )
+
+
+def test_summary_reports_success_rate_with_wilson_interval(room_suite: Path, tmp_path: Path, capsys) -> None:
+    run(RunConfig(suite=str(room_suite), policy=POLICY, out=tmp_path, time_limit_s=30.0, mcap=False), progress=False)
+    capsys.readouterr()
+    assert main(["summary", str(tmp_path), "--json"]) == 0
+    rows = {r["scene"]: r for r in json.loads(capsys.readouterr().out)}
+    table = pd.read_parquet(tmp_path / "episodes.parquet")
+    for scene, group in table.groupby("scene"):
+        sr = (group["outcome"] == "success").mean()
+        assert rows[scene]["sr"] == pytest.approx(sr) and rows[scene]["sr_low"] <= sr <= rows[scene]["sr_high"]
+
+
+def test_bad_run_arguments_are_one_line_errors(room_suite: Path, tmp_path: Path, capsys) -> None:
+    for argv in (["--scenes", "nope"], ["--episodes", "99"], ["--workers", "0"]):
+        code = main(["run", "--suite", str(room_suite), "--policy", POLICY, "--out", str(tmp_path / "x"), *argv])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert code == 2 and len(err) == 1 and err[0].startswith("scenebench: error:")
