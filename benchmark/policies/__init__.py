@@ -41,7 +41,11 @@ _REGISTRY: dict[str, str | Callable[..., Any]] = {
     "straight": "benchmark.policies.simple:make_straight",
     "random": "benchmark.policies.simple:make_random",
 }
-_PREFIXES: dict[str, str | Callable[..., Any]] = {}
+_PREFIXES: dict[str, str | Callable[..., Any]] = {
+    # Trained DRL agents: dqn:AGENT_DIR / td3:AGENT_DIR (benchmark.agents; loads weights, no training code).
+    "dqn": "benchmark.agents.policy:load_dqn_policy",
+    "td3": "benchmark.agents.policy:load_td3_policy",
+}
 
 
 def register_policy(name: str, factory: str | Callable[..., Any]) -> None:
