@@ -11,8 +11,9 @@ Episodes end (DESIGN.md section 5) in ``success`` (d < 0.25 m) or ``collision`` 
 paper's T_max (10,000 steps for DQN, 2,000 for TD3) through ``max_steps``.
 
 Actions: ``action="dqn"`` is ``Discrete(3)``: v = 0.15 m/s and w = -1, 0, +1 rad/s for actions 0, 1, 2.
-``action="td3"`` is ``Box([0, -1], [0.25, 1])`` (v m/s, w rad/s); values outside it are clipped to it (the
-documented behaviour RL libraries expect from exploration noise), NaN or a wrong shape is an ActionError.
+``action="td3"`` is ``Box([0, -w_max], [v_max, w_max])`` of the robot preset (the paper's robot: [0, 0.25] m/s x
+[-1, 1] rad/s); values outside it are clipped to it (the documented behaviour RL libraries expect from
+exploration noise), NaN or a wrong shape is an ActionError. DQN's three actions are the paper's for every preset.
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ DQN_ACTIONS: tuple[tuple[float, float], ...] = ((0.15, -1.0), (0.15, 0.0), (0.15
 """(v m/s, w rad/s) of the DQN agent's three discrete actions (Sec. IV-A)."""
 TD3_LOW = np.array([0.0, -1.0], dtype=np.float32)
 TD3_HIGH = np.array([0.25, 1.0], dtype=np.float32)
+"""The paper's TD3 action box (Sec. IV-A); other robot presets use [0, v_max] x [-w_max, w_max]."""
 GOAL_TOLERANCE = 0.25
 """Success radius, m (Eq. 8, DESIGN.md section 5)."""
 
@@ -152,7 +154,10 @@ class NavEnv(gymnasium.Env):
         if action == "dqn":
             self.action_space = gymnasium.spaces.Discrete(len(DQN_ACTIONS))
         else:
-            self.action_space = gymnasium.spaces.Box(TD3_LOW, TD3_HIGH, dtype=np.float32)
+            robot_preset = self.world.robot
+            self._low = np.array([0.0, -robot_preset.w_max], dtype=np.float32)
+            self._high = np.array([robot_preset.v_max, robot_preset.w_max], dtype=np.float32)
+            self.action_space = gymnasium.spaces.Box(self._low, self._high, dtype=np.float32)
         self.max_steps = max_steps if max_steps is not None else round(time_limit_s / control_period)
         if self.max_steps < 1:
             raise WorldError(f"max_steps {self.max_steps!r} must be >= 1")
@@ -169,6 +174,7 @@ class NavEnv(gymnasium.Env):
         self._steps = 0
         self._distance = 0.0
         self._resets = 0
+        self._done = False
 
     # -- gymnasium API -----------------------------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
@@ -200,6 +206,12 @@ class NavEnv(gymnasium.Env):
             drawn = sample_episodes(self._grid, 1, self.np_random, robot_radius=self.world.robot.radius)[0]
             self._episode = replace(drawn, index=-1)
         self.world.reset(self._episode.start)
+        if self.world.in_contact():
+            raise WorldError(
+                f"start pose {self._episode.start} touches an obstacle of scene {self.suite_scene.id}; choose a free"
+                " start (clearance >= robot radius)"
+            )
+        self._done = False
         self._steps = 0
         self._resets += 1
         self._distance, _ = goal_in_agent_frame(self.world.pose, self._episode.goal)
@@ -214,6 +226,8 @@ class NavEnv(gymnasium.Env):
         """One control period: parse the action, move, sense, score (Eq. 8)."""
         if self._episode is None:
             raise WorldError("step() called before reset()")
+        if self._done:
+            raise WorldError("step() called after the episode ended (success, collision or timeout); call reset()")
         v, w = self.parse_action(action)
         result = self.world.step(v, w)
         self._steps += 1
@@ -232,6 +246,7 @@ class NavEnv(gymnasium.Env):
         self._distance = distance
         terminated = outcome in ("success", "collision")
         truncated = not terminated and self._steps >= self.max_steps
+        self._done = terminated or truncated
         if truncated:
             outcome = "timeout"
         obs = self._observe(ranges)
@@ -262,7 +277,7 @@ class NavEnv(gymnasium.Env):
             raise ActionError(f"TD3 action {action!r} must have shape (2,) = (v m/s, w rad/s), got shape {arr.shape}")
         if not np.all(np.isfinite(arr)):
             raise ActionError(f"TD3 action {action!r} holds NaN or inf; the policy must output finite (v, w)")
-        v, w = np.clip(arr, TD3_LOW, TD3_HIGH)
+        v, w = np.clip(arr, self._low, self._high)
         return float(v), float(w)
 
     def render(self) -> np.ndarray | None:

@@ -25,8 +25,8 @@ from typing import Any
 import numpy as np
 
 from benchmark.policies.base import EpisodeInfo
-from benchmark.policies.simple import DEFAULT_EPISODE, check_positive, robot_limits, scan_spec
 from benchmark.policies.errors import PolicyError, config_from_params
+from benchmark.policies.simple import DEFAULT_EPISODE, check_positive, robot_limits, scan_spec
 
 __all__ = ["APF", "APFConfig", "make_apf"]
 

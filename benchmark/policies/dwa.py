@@ -6,14 +6,17 @@ Each call:
    observation's ``velocity``) under the acceleration limits, intersected with [0, v_max] x [-w_max, w_max].
 2. A ``v_samples x w_samples`` grid over the window; each (v, w) is a circular arc held for ``horizon`` s.
 3. Against every LiDAR endpoint (a point in the robot frame; max-range beams carry none), in closed form and
-   vectorised over arcs x points: the distance travelled along the arc until the disc of radius
-   ``r + margin`` first touches a point, and the smallest surface distance between the swept arc and any point.
+   vectorised over arcs x points: ``dist``, the distance travelled along the arc until the disc of radius
+   ``r + margin`` first touches a point (Fox et al.'s "distance to the closest obstacle on the curvature").
 4. Arcs that touch a point within the horizon, or cannot stop before it (``dist < v dt + v^2 / (2 accel_v)``,
-   Fox et al.'s admissible velocities), are discarded. Turning in place is always admissible (a disc).
+   Fox et al.'s admissible velocities), are discarded.
 5. Score = ``heading_weight * (1 - |goal bearing at the arc's end| / pi)``
-   ``+ clearance_weight * min(clearance, clearance_cap) / clearance_cap + speed_weight * v / v_max``;
+   ``+ clearance_weight * min(dist, clearance_cap) / clearance_cap + speed_weight * v / v_max``;
    the best arc's (v, w) is the command. When no arc is admissible it brakes as hard as the window allows,
-   turning with the clearest arc's w.
+   turning with the w of the longest free arc.
+
+Turning in place moves nothing, so its ``dist`` is that of the straight line in the heading it reaches after
+the horizon: standing still in front of an obstacle then scores low, turning towards free space high.
 
 DWA is a local method: it commits to the best arc of the next ``horizon`` seconds and can be trapped where all
 arcs towards the goal are blocked (a dead end, a U-shaped obstacle), as the paper's comparison shows.
@@ -40,6 +43,9 @@ TWO_PI = 2 * math.pi
 class DWAConfig:
     """Parameters of the dynamic window.
 
+    The paper's robot tracks commands instantly (no acceleration limits); ``accel_v`` and ``accel_w`` are then
+    the planner's own limits, which keep its commands smooth and make the window (and its cost) small.
+
     Attributes:
         accel_v: Linear acceleration (and braking) limit, m/s^2; the window spans +-accel_v * dt around v.
         accel_w: Angular acceleration limit, rad/s^2; the window spans +-accel_w * dt around w.
@@ -47,9 +53,10 @@ class DWAConfig:
         w_samples: Samples of w in the window.
         horizon: s; each arc is simulated this long.
         heading_weight: Weight of the goal-bearing term.
-        clearance_weight: Weight of the clearance term.
+        clearance_weight: Weight of the clearance term (free distance along the arc).
         speed_weight: Weight of the forward-speed term.
-        clearance_cap: m; clearances above this score as this (the term saturates).
+        clearance_cap: m; free distances above this score as this (the term saturates); at least
+            v_max * horizon in effect, so that every arc of the horizon is checked.
         margin: m added to the robot radius in the collision check.
         v_max: m/s cap on the forward speed; None uses the robot's v_max (from the episode, 0.25 by default).
         w_max: rad/s cap on the turn rate; None uses the robot's w_max (1.0 by default).
@@ -65,7 +72,7 @@ class DWAConfig:
     heading_weight: float = 1.0
     clearance_weight: float = 0.4
     speed_weight: float = 0.3
-    clearance_cap: float = 0.5
+    clearance_cap: float = 2.0
     margin: float = 0.03
     v_max: float | None = None
     w_max: float | None = None
@@ -139,8 +146,8 @@ class DWA:
 
         Returns:
             Arrays of shape (A,) for A = v_samples * w_samples arcs: ``v`` m/s, ``w`` rad/s, ``distance`` m
-            travelled before first contact (inf: none), ``clearance`` m (smallest surface distance along the
-            arc), ``admissible`` bool, ``heading``, ``clear``, ``speed`` (terms in [0, 1]) and ``score``.
+            travelled before first contact (inf: none within ``clearance_cap``), ``admissible`` bool,
+            ``heading``, ``clear``, ``speed`` (terms in [0, 1]) and ``score``.
         """
         cfg = self.config
         win = self.window(observation["velocity"])
@@ -154,23 +161,23 @@ class DWA:
         )
         ranges = np.asarray(observation["ranges"], dtype=np.float64)
         angles = np.asarray(observation["angles"], dtype=np.float64)
-        reach = win.v_hi * cfg.horizon + self._radius + cfg.margin + cfg.clearance_cap
+        contact = self._radius + cfg.margin
+        # A point farther than this cannot shorten a capped distance or make an arc of the horizon collide.
+        reach = max(cfg.clearance_cap, win.v_hi * cfg.horizon) + contact
         keep = (ranges < cfg.range_max - 1e-3) & (ranges < reach)
-        px, py, rng = ranges[keep] * np.cos(angles[keep]), ranges[keep] * np.sin(angles[keep]), ranges[keep]
-        distance, clearance = arc_distances(v, w, px, py, rng, self._radius, cfg.margin, cfg.horizon)
-        clearance = np.minimum(clearance, cfg.clearance_cap)
+        px, py = ranges[keep] * np.cos(angles[keep]), ranges[keep] * np.sin(angles[keep])
+        distance = arc_distances(v, w, px, py, contact, cfg.horizon)
         stopping = v * self._dt + v**2 / (2 * cfg.accel_v)
         admissible = (distance >= v * cfg.horizon) & (distance >= stopping)
         d, alpha = (float(x) for x in observation["goal"])
         heading = 1.0 - np.abs(goal_bearing_after(v, w, cfg.horizon, d, alpha)) / math.pi
-        clear = clearance / cfg.clearance_cap
+        clear = np.minimum(distance, cfg.clearance_cap) / cfg.clearance_cap
         speed = v / self._v_max if self._v_max > 0 else np.zeros_like(v)
         score = cfg.heading_weight * heading + cfg.clearance_weight * clear + cfg.speed_weight * speed
         return {
             "v": v,
             "w": w,
             "distance": distance,
-            "clearance": clearance,
             "admissible": admissible,
             "heading": heading,
             "clear": clear,
@@ -185,7 +192,7 @@ class DWA:
             best = int(np.argmax(np.where(arcs["admissible"], arcs["score"], -np.inf)))
             return float(arcs["v"][best]), float(arcs["w"][best])
         slowest = arcs["v"] == arcs["v"].min()
-        best = int(np.argmax(np.where(slowest, arcs["clearance"], -np.inf)))
+        best = int(np.argmax(np.where(slowest, arcs["distance"], -np.inf)))
         return float(arcs["v"][best]), float(arcs["w"][best])
 
 
@@ -194,72 +201,68 @@ def arc_distances(
     w: np.ndarray,
     px: np.ndarray,
     py: np.ndarray,
-    ranges: np.ndarray,
     radius: float,
-    margin: float,
     horizon: float,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Closed-form collision distance and clearance of circular arcs against points, vectorised (A arcs x M points).
+) -> np.ndarray:
+    """Closed-form free distance of circular arcs against points, vectorised over A arcs x M points.
 
-    The robot starts at the origin facing +x and drives (v, w) for ``horizon`` s. Arcs with w < 0 are mirrored
-    (y -> -y) onto w > 0, whose centre is (0, R), R = v / |w|; a point at distance rho from the centre and angle
-    phi (around the centre, from the start, in the direction of motion) is touched by the disc of radius
-    ``re = radius + margin`` on the arc angles phi +- acos((R^2 + rho^2 - re^2) / (2 R rho)) (law of cosines).
+    The robot (a disc of ``radius``) starts at the origin facing +x and drives (v, w). Arcs with w < 0 are
+    mirrored (y -> -y) onto w > 0, whose centre is (0, R), R = v / |w|; a point at distance rho from the centre
+    and at angle phi around it (from the start, in the direction of motion) is touched on the arc angles
+    phi +- half, with 1 - cos(half) = (radius^2 - (rho - R)^2) / (2 R rho) (law of cosines, written without the
+    cancellation of R^2 + rho^2 at large R). A point already inside the disc blocks only arcs that move towards
+    it (it lies ahead, x > 0). Turning in place (v = 0) moves nothing, so its free distance is that of the
+    straight line in the heading reached after ``horizon`` s.
 
     Args:
         v: (A,) m/s, >= 0.
         w: (A,) rad/s.
         px: (M,) m, points ahead (+x) in the robot frame.
         py: (M,) m, points to the left (+y).
-        ranges: (M,) m, the points' distances from the robot's centre.
-        radius: Robot radius, m.
-        margin: Safety margin added to the radius for contact, m.
-        horizon: s.
+        radius: Disc radius for contact (robot radius plus any margin), m.
+        horizon: s; only used for turning in place.
 
     Returns:
-        ``distance`` (A,) m travelled along the arc before the first contact (inf when none on the circle, and
-        for turning in place); ``clearance`` (A,) m, the smallest distance from the robot's surface (radius
-        without margin) to a point over the arc's first ``horizon`` seconds (inf without points).
+        (A,) m travelled along each arc (around its full circle) before first contact; inf when there is none.
     """
-    a = len(v)
+    distance = np.full(len(v), np.inf)
     if len(px) == 0:
-        return np.full(a, np.inf), np.full(a, np.inf)
-    # float32 and hand-written wraps (np.mod and np.hypot are several times slower) keep 231 arcs x 360 points
-    # well under a millisecond; float32 errors (~1e-6 m) are far below the scan's own resolution.
+        return distance
+    # float32, masked trigonometry and no np.mod / np.hypot (several times slower) keep 231 arcs x 360 points
+    # near a millisecond; float32 errors (~1e-5 m at R = 250 m) are far below the scan's resolution.
     f32 = np.float32
-    v32 = v.astype(f32)
-    sign = np.where(w < 0, -1.0, 1.0).astype(f32)[:, None]
-    wa = np.maximum(np.abs(w), 1e-3).astype(f32)  # R <= 250 m: within 0.5 mm of a line over 0.5 m of travel
-    big_r = (v32 / wa)[:, None]
-    sweep = (wa * f32(horizon))[:, None]
-    x = px.astype(f32)[None, :]
-    y = sign * py.astype(f32)[None, :]
-    dy = y - big_r
+    re = f32(radius)
+    x0, y0 = px.astype(f32), py.astype(f32)
+    moving = v > 1e-9
+    if (~moving).any():
+        theta = (w[~moving] * horizon).astype(f32)[:, None]
+        c, s = np.cos(theta), np.sin(theta)
+        xr, yr = c * x0 + s * y0, c * y0 - s * x0
+        ahead = (np.abs(yr) < re) & (xr > 0)
+        reach = np.where(ahead, xr - np.sqrt(np.maximum(re * re - yr * yr, 0)), f32(np.inf))
+        distance[~moving] = np.maximum(reach.min(axis=1), 0)
+    if not moving.any():
+        return distance
+    sign = np.where(w[moving] < 0, f32(-1), f32(1))[:, None]
+    wa = np.maximum(np.abs(w[moving]), 1e-3).astype(f32)  # R <= 250 m: within 0.5 mm of a line over 0.5 m
+    big_r = (v[moving].astype(f32) / wa)[:, None]
+    x = x0[None, :]
+    dy = sign * y0[None, :] - big_r
     rho = np.sqrt(x * x + dy * dy)
     gap = rho - big_r
-    re = f32(radius + margin)
-    touches = np.abs(gap) < re
-    # 1 - cos(half) = (re^2 - gap^2) / (2 R rho), written without the cancellation of R^2 + rho^2 - re^2 at large R.
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = (re * re - gap * gap) / (f32(4) * big_r * rho)
-    half = f32(2) * np.arcsin(np.sqrt(np.clip(t, 0.0, 1.0)))
-    phi = np.arctan2(dy, x) + f32(math.pi / 2)
-    phi += f32(TWO_PI) * (phi < 0)
-    first = phi - half
-    # The contact interval [phi - half, phi + half] holds the start: the point is already inside the margin and
-    # blocks only arcs that move towards it (it lies ahead, x > 0).
-    inside = (first <= 0) | (phi + half >= f32(TWO_PI))
-    first = np.where(touches, np.where(inside, np.where(x > 0, f32(0), f32(np.inf)), first), f32(np.inf))
-    with np.errstate(invalid="ignore"):
-        distance = (big_r[:, 0] * first.min(axis=1)).astype(np.float64)
-    distance[(v <= 1e-9) | np.isnan(distance)] = np.inf
-    # Clearance: points whose angle lies in the swept part are nearest to the arc itself, others to an end.
-    end_x, end_y = big_r * np.sin(sweep), big_r * (f32(1) - np.cos(sweep))
-    ex, ey = x - end_x, y - end_y
-    to_end = np.sqrt(ex * ex + ey * ey)
-    nearest = np.where(phi <= sweep, np.abs(gap), np.minimum(ranges.astype(f32)[None, :], to_end))
-    clearance = nearest.min(axis=1).astype(np.float64) - radius
-    return distance, clearance
+    rows, cols = np.nonzero(np.abs(gap) < re)
+    if len(rows):
+        g, rr = gap[rows, cols], big_r[rows, 0]
+        # Angle around the centre from the start, in (0, 2 pi].
+        ph = f32(math.pi) + np.arctan2(-x[0, cols], dy[rows, cols])
+        half = f32(2) * np.arcsin(np.sqrt(np.clip((re * re - g * g) / (f32(4) * rr * rho[rows, cols]), 0, 1)))
+        start = ph - half
+        inside = (start <= 0) | (ph + half >= f32(TWO_PI))
+        start = np.where(inside, np.where(x[0, cols] > 0, f32(0), f32(np.inf)), start)
+        first = np.full(gap.shape, np.inf, f32)
+        first[rows, cols] = start
+        distance[moving] = big_r[:, 0] * first.min(axis=1)
+    return distance
 
 
 def goal_bearing_after(v: np.ndarray, w: np.ndarray, horizon: float, d: float, alpha: float) -> np.ndarray:

@@ -161,3 +161,23 @@ def test_render_shows_robot_and_goal() -> None:
     assert image.shape == (200, 200, 3) and image.dtype == np.uint8
     gx, gy = env.fixed_episodes[0].goal
     assert tuple(image[int((10 - gy) / 0.05), int(gx / 0.05)]) == (0, 170, 0)
+
+
+def test_a_start_inside_an_obstacle_is_refused() -> None:
+    with NavEnv("paper12-v0", "a", action="td3") as env, pytest.raises(WorldError, match="touches an obstacle"):
+        env.reset(options={"start": (0.05, 5.0, 0.0), "goal": (5.0, 5.0)})  # on the boundary wall
+
+
+def test_stepping_after_the_episode_ended_is_refused() -> None:
+    with NavEnv("paper12-v0", "j", action="dqn", max_steps=2) as env:
+        env.reset(options={"start": (5.0, 5.0, 0.0), "goal": (8.0, 8.0)})
+        env.step(1)
+        assert env.step(1)[3] is True
+        with pytest.raises(WorldError, match="after the episode ended"):
+            env.step(1)
+
+
+def test_td3_action_box_follows_the_robot_preset() -> None:
+    with NavEnv("paper12-v0", "j", action="td3", robot="turtlebot4") as env:
+        np.testing.assert_allclose(env.action_space.high, [0.31, 1.90], rtol=1e-6)
+        assert env.parse_action([1.0, -5.0]) == pytest.approx((0.31, -1.90))
