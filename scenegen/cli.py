@@ -238,8 +238,8 @@ def _print_result(out: dict[str, Any], as_json: bool) -> None:
     print(json.dumps(out) if as_json else "\n".join(f"{k:12s} {v}" for k, v in out.items()))
 
 
-def register_similarity(sub: argparse._SubParsersAction) -> None:
-    """Adds ``similarity global|local``."""
+def register_similarity(sub: argparse._SubParsersAction) -> argparse._SubParsersAction:
+    """Adds ``similarity global|local``; returns the ``similarity`` subparsers so other packages can add theirs."""
     sim = sub.add_parser("similarity", help="SS_global and SS_local (paper Sec. V)").add_subparsers(
         dest="similarity_cmd", required=True
     )
@@ -261,3 +261,4 @@ def register_similarity(sub: argparse._SubParsersAction) -> None:
     loc.add_argument("--method", choices=("fast", "reference"), default="fast")
     loc.add_argument("--json", action="store_true", help="print one JSON object")
     loc.set_defaults(func=_cmd_similarity_local)
+    return sim
