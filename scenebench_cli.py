@@ -46,6 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
     scenegen_cli.register_similarity(sub)
+    scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)
     return parser
 

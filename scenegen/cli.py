@@ -55,7 +55,30 @@ def generate_scenes(
 
 
 def _cmd_generate(args: argparse.Namespace) -> int:
-    folders = generate_scenes(args.family, parse_overrides(args.set), args.count, args.seed, Path(args.out))
+    if args.target_similarity is not None:
+        from scenegen.curriculum import SimilarityCache, generate_to_similarity, resolve_scene
+
+        if args.reference is None:
+            raise ConfigError("--target-similarity needs --reference SUITE/SCENE")
+        try:
+            lo, hi = (float(v) for v in args.target_similarity.split(":"))
+        except ValueError:
+            raise ConfigError(f"--target-similarity {args.target_similarity!r} must be LO:HI, e.g. 0.5:0.6") from None
+        presets = [parse_overrides(args.set)] if args.set else None
+        folders, report = generate_to_similarity(
+            args.family,
+            resolve_scene(args.reference),
+            (lo, hi),
+            args.count,
+            Path(args.out),
+            args.seed,
+            args.budget,
+            SimilarityCache(args.cache),
+            presets,
+        )
+        print(json.dumps(report))
+    else:
+        folders = generate_scenes(args.family, parse_overrides(args.set), args.count, args.seed, Path(args.out))
     print(f"wrote {len(folders)} scene(s) to {args.out}")
     return 0
 
@@ -133,6 +156,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     gen.add_argument("--count", type=int, default=1, help="number of scenes (seeds SEED .. SEED+COUNT-1)")
     gen.add_argument("--seed", type=int, default=0, help="first seed")
     gen.add_argument("--out", required=True, help="output folder; one sub-folder per scene")
+    gen.add_argument("--reference", default=None, help="SUITE/SCENE for --target-similarity")
+    gen.add_argument("--target-similarity", default=None, metavar="LO:HI", help="keep scenes with SS_global in band")
+    gen.add_argument("--budget", type=int, default=200, help="most scenes drawn when targeting a similarity")
+    gen.add_argument("--cache", default=None, help="SS_global cache file")
     gen.set_defaults(func=_cmd_generate)
 
     suite = sub.add_parser("suite", help="build, list and show benchmark suites").add_subparsers(
@@ -262,3 +289,82 @@ def register_similarity(sub: argparse._SubParsersAction) -> argparse._SubParsers
     loc.add_argument("--json", action="store_true", help="print one JSON object")
     loc.set_defaults(func=_cmd_similarity_local)
     return sim
+
+
+# -- curricula -------------------------------------------------------------------------------------------------
+def _cmd_curriculum(args: argparse.Namespace) -> int:
+    from scenegen.curriculum import (
+        COMPLEXITY_MEASURES,
+        SimilarityCache,
+        build_curriculum,
+        cover,
+        resolve_pool,
+        resolve_scene,
+    )
+
+    cache = SimilarityCache(args.cache)
+    pool = resolve_pool(args.pool)
+    start = time.perf_counter()
+    if args.cover:
+        tests = resolve_pool(args.cover)
+        result = cover(pool, tests, args.budget, args.objective, cache, seed=args.seed, progress=True)
+        data = {
+            "format": "scenebench-cover",
+            "version": 1,
+            "pool": args.pool,
+            "tests": args.cover,
+            "objective": args.objective,
+            "budget": args.budget,
+            "chosen": [{"id": pool[i].id, "suite": pool[i].suite, "path": str(pool[i].path)} for i in result.chosen],
+            "coverage": result.coverage,
+            "random_mean": result.random_mean,
+            "random_best": result.random_best,
+        }
+        print(
+            f"coverage ({args.objective}) {result.coverage:.4f} vs random {result.random_mean:.4f} "
+            f"(best of 200 random {result.random_best:.4f})"
+        )
+    else:
+        if args.reference is None:
+            raise ConfigError("curriculum needs --reference SUITE/SCENE (or --cover TEST --budget K)")
+        if args.complexity not in COMPLEXITY_MEASURES:
+            raise ConfigError(f"--complexity {args.complexity!r} is unknown; use one of {sorted(COMPLEXITY_MEASURES)}")
+        data = build_curriculum(
+            pool,
+            resolve_scene(args.reference),
+            args.order,
+            args.stages,
+            COMPLEXITY_MEASURES[args.complexity],
+            args.complexity,
+            cache,
+            progress=True,
+        )
+        for stage in data["stages"]:
+            print(
+                f"stage {stage['stage']}: "
+                + ", ".join(s["id"] for s in stage["scenes"][:8])
+                + (" ..." if len(stage["scenes"]) > 8 else "")
+            )
+    try:
+        Path(args.out).write_text(json.dumps(data, indent=1) + "\n")
+    except OSError as err:
+        raise ScenegenError(f"cannot write {args.out!r} ({err.strerror}); choose a writable --out") from None
+    print(f"wrote {args.out} in {time.perf_counter() - start:.1f} s (cache: {cache.hits} hits, {cache.misses} misses)")
+    return 0
+
+
+def register_curriculum(sub: argparse._SubParsersAction) -> None:
+    """Adds ``curriculum``."""
+    cur = sub.add_parser("curriculum", help="order training scenes by similarity/complexity, or pick a cover set")
+    cur.add_argument("--pool", required=True, help="SUITE, SUITE:SPLIT or a folder of scene folders")
+    cur.add_argument("--reference", default=None, help="SUITE/SCENE the order refers to (e.g. paper12-v0/a)")
+    cur.add_argument("--order", choices=("similarity", "complexity", "mixed"), default="similarity")
+    cur.add_argument("--complexity", default="blocked_share", help="complexity measure (default blocked_share)")
+    cur.add_argument("--stages", type=int, default=3)
+    cur.add_argument("--cover", default=None, help="test SUITE or SUITE:SPLIT to cover (cover mode)")
+    cur.add_argument("--budget", type=int, default=5, help="training scenes to pick in cover mode")
+    cur.add_argument("--objective", choices=("mean", "worst"), default="mean")
+    cur.add_argument("--seed", type=int, default=0, help="seed of the random baseline in cover mode")
+    cur.add_argument("--cache", default=None, help="SS_global cache file (default ~/.cache/scenebench/ss_global.jsonl)")
+    cur.add_argument("--out", required=True, help="curriculum.json to write")
+    cur.set_defaults(func=_cmd_curriculum)
