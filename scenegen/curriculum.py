@@ -296,12 +296,18 @@ def cover_objective(matrix: np.ndarray, chosen: Iterable[int], objective: str = 
 
 
 def greedy_cover(matrix: np.ndarray, budget: int, objective: Literal["mean", "worst"] = "mean") -> list[int]:
-    """Greedy facility location on a (pool, test) similarity matrix: add the scene that raises the objective most."""
+    """Greedy facility location on a (pool, test) similarity matrix: add the scene that raises the objective most.
+
+    The worst-case objective is flat until every test scene is covered, so its ties are broken by the mean.
+    """
     chosen: list[int] = []
     for _ in range(budget):
         candidates = [i for i in range(matrix.shape[0]) if i not in chosen]
-        gains = [cover_objective(matrix, [*chosen, i], objective) for i in candidates]
-        chosen.append(candidates[int(np.argmax(gains))])
+        gains = [
+            (cover_objective(matrix, [*chosen, i], objective), cover_objective(matrix, [*chosen, i], "mean"))
+            for i in candidates
+        ]
+        chosen.append(candidates[max(range(len(candidates)), key=lambda k: gains[k])])
     return chosen
 
 

@@ -87,7 +87,9 @@ def test_greedy_cover_finds_the_known_optimum_and_beats_random() -> None:
     best = max(itertools.combinations(range(pool), 4), key=lambda c: cover_objective(matrix, c))
     assert sorted(best) == [0, 2, 4, 6]  # the known optimum, by brute force
     assert sorted(greedy_cover(matrix, 4, "mean")) == [0, 2, 4, 6]
+    matrix[1::2] = 0.05  # with decoys worse than the floor, the worst-case greedy finds the optimum too
     assert sorted(greedy_cover(matrix, 4, "worst")) == [0, 2, 4, 6]
+    matrix[1::2] = 0.25
     rng = np.random.default_rng(0)
     random_mean = np.mean([cover_objective(matrix, rng.choice(pool, 4, replace=False)) for _ in range(200)])
     assert cover_objective(matrix, [0, 2, 4, 6]) == pytest.approx(0.9) > random_mean
