@@ -92,7 +92,8 @@ def test_greedy_cover_finds_the_known_optimum_and_beats_random() -> None:
     matrix[1::2] = 0.25
     rng = np.random.default_rng(0)
     random_mean = np.mean([cover_objective(matrix, rng.choice(pool, 4, replace=False)) for _ in range(200)])
-    assert cover_objective(matrix, [0, 2, 4, 6]) == pytest.approx(0.9) > random_mean
+    assert cover_objective(matrix, [0, 2, 4, 6]) == pytest.approx(0.9)
+    assert random_mean < 0.9
 
 
 def test_cover_on_real_maps_beats_a_random_choice(cache: SimilarityCache) -> None:
