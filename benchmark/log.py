@@ -43,14 +43,26 @@ Choices worth knowing:
   (``EpisodeLog.local_map_steps`` says which).
 * Poses are stored as double position plus a quaternion; the reader returns yaw = atan2 of the quaternion,
   wrapped to (-pi, pi] and equal to the logged yaw within 1e-12 rad. Times read back as ``log_time / 1e9``.
-* Speed (``perf/mcap_log.py``): about 70 us per ``log_step`` with 360 beams and a 3 x 60 x 60 map, i.e. <= 15 % of
-  a 0.5 ms env step. LaserScan and Grid are serialised by hand (a protobuf message is the concatenation of its
-  fields, so the constant fields are encoded once and each step appends timestamp, packed ranges or cell bytes);
-  tests decode them with the generic decoder built from the file's own schema. What remains is mostly the stock
-  ``mcap.writer.Writer`` (about 5 us per message, zstd level 3 and CRC-32 over each chunk).
-* Chunks are zstd-compressed (1 MiB uncompressed by default). A finished file has the full MCAP summary and
-  indexes. The logger always finishes the file (``close`` in ``__exit__``), so an episode that raised leaves a
-  complete file; a process that was killed leaves a file without summary whose complete chunks are still readable.
+* Speed (issue 4: logging may cost <= 15 % of env throughput, ``perf/sim.py``; ``perf/mcap_log.py`` times the
+  logger alone): ~45 us per step with 360 beams and a 3 x 60 x 60 map on every step, open and close included
+  (the stock-writer version took ~80 us and cost the env ~28 %). Where it goes: chunk compression and CRC
+  (~15 us), the map's binary check and cell interleave (~10 us), per-episode open and close (~0.3 + ~0.8 ms).
+  What made it cheap, each measured:
+
+  - Messages are serialised by hand: a protobuf message is the concatenation of its fields, so constant fields
+    are encoded once and each step adds timestamp (encoded once per simulated time), pose (one ``struct.pack``),
+    packed ranges or cell bytes. Tests decode every message with the generic decoder built from the file's schema.
+  - ``_EpisodeWriter`` replaces ``mcap.writer.Writer`` (~5 us per message): it writes a step's records straight
+    into a reused chunk buffer and lays the file out exactly as the stock writer does (a test replays a log
+    through ``mcap.writer.Writer`` and gets the same bytes). Reusing the buffer matters most: a fresh 1 MiB buffer
+    per chunk cost ~25 us per env step in kernel page faults, invisible to Python profilers.
+  - What every episode of a run repeats is built once per process: FileDescriptorSets, Schema and Channel
+    records, the SceneUpdate and scene JSON (by scene content hash), the beam-angle JSON, the package version.
+  - zstd level -1 (see ``_ZSTD_LEVEL``) with a reused compressor.
+* Chunks are zstd-compressed (1 MiB uncompressed by default) with a CRC-32 each. A finished file has the full MCAP
+  summary (schemas, channels, statistics, chunk and metadata indexes, summary offsets) and message indexes. The
+  logger always finishes the file (``close`` in ``__exit__``), so an episode that raised leaves a complete file;
+  a process that was killed leaves a file without summary whose complete chunks are still readable.
 * Reading is one sequential pass (``mcap.stream_reader.StreamReader`` with CRC checks, the machinery behind
   ``make_reader(...).iter_messages()`` on unindexed files), protobuf messages decoded by
   ``mcap_protobuf.decoder.DecoderFactory`` from the schemas stored in the file. A truncated or corrupt file raises
@@ -63,15 +75,23 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+import struct
+import sys
+import threading
+import zlib
+from array import array
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import cache
 from importlib.metadata import PackageNotFoundError, version
 from os import PathLike
 from pathlib import Path
 from typing import Any, BinaryIO
 
+import lz4.frame
 import mapbox_earcut
 import numpy as np
+import zstandard
 from foxglove_schemas_protobuf.Color_pb2 import Color
 from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
 from foxglove_schemas_protobuf.Grid_pb2 import Grid
@@ -88,10 +108,24 @@ from foxglove_schemas_protobuf.TriangleListPrimitive_pb2 import TriangleListPrim
 from foxglove_schemas_protobuf.Vector2_pb2 import Vector2
 from foxglove_schemas_protobuf.Vector3_pb2 import Vector3
 from google.protobuf.timestamp_pb2 import Timestamp
-from mcap.records import Channel, Footer, Message, Metadata, Schema
+from mcap.data_stream import RecordBuilder
+from mcap.opcode import Opcode
+from mcap.records import (
+    Channel,
+    Chunk,
+    ChunkIndex,
+    DataEnd,
+    Footer,
+    Header,
+    McapRecord,
+    Message,
+    Metadata,
+    MetadataIndex,
+    Schema,
+    Statistics,
+    SummaryOffset,
+)
 from mcap.stream_reader import StreamReader
-from mcap.writer import CompressionType
-from mcap.writer import Writer as McapWriter
 from mcap_protobuf.decoder import DecoderFactory
 from mcap_protobuf.schema import build_file_descriptor_set
 
@@ -135,10 +169,14 @@ _PROTO_CLASSES = {
     "foxglove.LaserScan": LaserScan,
     "foxglove.Grid": Grid,
 }
+_MAGIC = b"\x89MCAP0\r\n"
 _USER_METADATA = "scenebench"
 _LOG_METADATA = "scenebench.log"
 _STEP_TOPICS = ("/scan", "/tf", "/robot/pose", "/cmd_vel")
-_COMPRESSION = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}
+_COMPRESSIONS = ("zstd", "lz4", "none")
+_ZSTD_LEVEL = -1
+"""zstd level of the chunks. On log chunks (float64 ranges and near-empty maps) the fast level -1 compresses
+~35 % faster than the default 3 into ~6 % more bytes, and beats level 1 on both."""
 _LAYER_NAMES_3 = ("obstacle", "position", "goal")
 _MAP_DTYPES = ("uint8", "bool", "float32", "float64")
 # Bit patterns of 1.0: a float map whose words are all 0 or this is binary and packs into uint8 without loss
@@ -175,6 +213,7 @@ _OUTCOME_SCHEMA = {
 }
 
 
+@cache  # importlib.metadata scans the installed distributions: ~0.5 ms a call
 def _package_version() -> str:
     try:
         return version("scenebench")
@@ -209,7 +248,57 @@ def _tag(field_number: int) -> bytes:
 
 
 _STAMP_TAG = _tag(LaserScan.TIMESTAMP_FIELD_NUMBER)
-assert Grid.TIMESTAMP_FIELD_NUMBER == LaserScan.TIMESTAMP_FIELD_NUMBER
+# Every per-step message keeps its timestamp in field 1, so one encoded field serves all of them.
+assert (
+    Grid.TIMESTAMP_FIELD_NUMBER
+    == LaserScan.TIMESTAMP_FIELD_NUMBER
+    == FrameTransform.TIMESTAMP_FIELD_NUMBER
+    == PoseInFrame.TIMESTAMP_FIELD_NUMBER
+)
+_STAMP_FIELDS: dict[int, bytes] = {}
+
+
+def _stamp_field(ns: int) -> bytes:
+    """The encoded ``timestamp`` field (key, length, Timestamp) of simulated time ``ns``.
+
+    Cached: every episode steps through the same simulated times (0, 0.1 s, ...), so a handful of entries serves
+    a whole run. The cache is dropped when it grows large (e.g. very long episodes), which only costs re-encoding.
+    """
+    field = _STAMP_FIELDS.get(ns)
+    if field is None:
+        if len(_STAMP_FIELDS) >= 1 << 16:
+            _STAMP_FIELDS.clear()
+        body = _timestamp(ns).SerializeToString()
+        field = _STAMP_FIELDS[ns] = _STAMP_TAG + _varint(len(body)) + body
+    return field
+
+
+# A planar pose as protobuf fields: Vector3 (x, y) and Quaternion (z, w), each component an explicit double (wire
+# type 1, key byte (field << 3) | 1) and the omitted ones 0 by proto3 rules. The layout is fixed, so one
+# struct.pack encodes a pose (~10x faster than setting and serialising a protobuf message); tests decode the
+# result with the generic decoder built from the file's schemas.
+_PLANAR_POSE = struct.Struct("<BBBdBdBBBdBd")
+_PLANAR_SUB_LEN = 2 * 9  # two keyed doubles per sub-message
+_PLANAR_POSE_LEN = _PLANAR_POSE.size
+_VECTOR_KEYS = (Vector3.X_FIELD_NUMBER << 3 | 1, Vector3.Y_FIELD_NUMBER << 3 | 1)
+_QUATERNION_KEYS = (Quaternion.Z_FIELD_NUMBER << 3 | 1, Quaternion.W_FIELD_NUMBER << 3 | 1)
+
+
+def _planar_pose_encoder(position_field: int, orientation_field: int) -> Callable[[float, float, float, float], bytes]:
+    """``encode(x, y, qz, qw) -> bytes``: the position and orientation fields (numbers given) of a message."""
+    pack, pos_key, rot_key = _PLANAR_POSE.pack, position_field << 3 | 2, orientation_field << 3 | 2
+    (kx, ky), (kz, kw) = _VECTOR_KEYS, _QUATERNION_KEYS
+
+    def encode(x: float, y: float, qz: float, qw: float) -> bytes:
+        return pack(pos_key, _PLANAR_SUB_LEN, kx, x, ky, y, rot_key, _PLANAR_SUB_LEN, kz, qz, kw, qw)
+
+    return encode
+
+
+_TF_POSE = _planar_pose_encoder(FrameTransform.TRANSLATION_FIELD_NUMBER, FrameTransform.ROTATION_FIELD_NUMBER)
+_POSE_FIELDS = _planar_pose_encoder(Pose.POSITION_FIELD_NUMBER, Pose.ORIENTATION_FIELD_NUMBER)
+# PoseInFrame.pose wraps the Pose fields: key and length are constant.
+_POSE_IN_FRAME_POSE = _tag(PoseInFrame.POSE_FIELD_NUMBER) + _varint(_PLANAR_POSE_LEN)
 
 
 def _obstacle_entity(index: int, obstacle: Obstacle) -> SceneEntity:
@@ -269,6 +358,311 @@ def _scene_update(scene: Scene) -> SceneUpdate:
     return update
 
 
+# Per-process caches of what every episode of a run repeats. Bounded: a run over many generated scenes would
+# otherwise keep every scene; a miss only costs rebuilding.
+_CACHE_SIZE = 64
+_SCENE_RECORDS: dict[str, tuple[str, bytes]] = {}
+_ANGLES_JSON: dict[bytes, str] = {}
+
+
+def _bounded_put(cache_dict: dict[Any, Any], key: Any, value: Any) -> Any:
+    if len(cache_dict) >= _CACHE_SIZE:
+        cache_dict.pop(next(iter(cache_dict)))  # the oldest entry
+    cache_dict[key] = value
+    return value
+
+
+def _scene_records(scene: Scene) -> tuple[str, bytes]:
+    """(scene JSON, serialised SceneUpdate) of ``scene``, cached by its content hash (both depend on content only)."""
+    key = scene.content_hash
+    hit = _SCENE_RECORDS.get(key)
+    if hit is None:
+        hit = _bounded_put(_SCENE_RECORDS, key, (scene_to_json(scene), _scene_update(scene).SerializeToString()))
+    return hit
+
+
+def _angles_json(angles: np.ndarray) -> str:
+    """The exact beam angles as JSON (float64 repr), cached: every episode of a run has the same sensor."""
+    key = angles.tobytes()
+    hit = _ANGLES_JSON.get(key)
+    if hit is None:
+        hit = _bounded_put(_ANGLES_JSON, key, json.dumps(angles.tolist()))
+    return hit
+
+
+@cache
+def _schema(schema_name: str) -> tuple[str, bytes]:
+    """(schema encoding, schema data) of a topic schema; building a FileDescriptorSet takes ~0.1 ms, so once."""
+    if schema_name.startswith("scenebench."):
+        body = _COMMAND_SCHEMA if schema_name == "scenebench.Command" else _OUTCOME_SCHEMA
+        return "jsonschema", json.dumps(body).encode()
+    return "protobuf", build_file_descriptor_set(_PROTO_CLASSES[schema_name]).SerializeToString()
+
+
+_COMPRESSORS = threading.local()
+
+
+def _zstd_compress(data: bytes) -> bytes:
+    # One compressor per thread (they are not thread-safe), reused across episodes: a fresh one allocates its
+    # context on first use, ~35 us.
+    compressor = getattr(_COMPRESSORS, "zstd", None)
+    if compressor is None:
+        compressor = _COMPRESSORS.zstd = zstandard.ZstdCompressor(level=_ZSTD_LEVEL)
+    return compressor.compress(data)
+
+
+_COMPRESS = {"zstd": _zstd_compress, "lz4": lz4.frame.compress, "none": None}
+
+# Record layouts packed by hand on the hot path (MCAP spec, "Message" and "Message Index"); the record length
+# counts the bytes after opcode and length. Pinned by the test that replays a log through mcap.writer.Writer.
+_MESSAGE_HEAD = struct.Struct("<BQHIQQ")  # opcode, record length, channel id, sequence, log_time, publish_time
+_MESSAGE_INDEX_HEAD = struct.Struct("<BQHI")  # opcode, record length, channel id, byte length of the entries
+_MESSAGE_OPCODE = int(Opcode.MESSAGE)
+_MESSAGE_LENGTH = _MESSAGE_HEAD.size - 9  # the record length of an empty message: 9 = opcode + record length
+
+
+def _record_bytes(record: McapRecord) -> bytes:
+    builder = RecordBuilder()
+    record.write(builder)
+    return builder.end()
+
+
+_RECORDS: dict[tuple[Any, ...], bytes] = {}
+_CHUNK_BUFFERS: list[bytearray] = []  # idle chunk buffers of finished writers (see _EpisodeWriter)
+
+
+def _cached_record(kind: type[Schema | Channel], **fields: Any) -> bytes:
+    """The bytes of a Schema or Channel record: every episode registers the same ones (same ids too), and each
+    is written twice (chunk and summary), so they are serialised once per process (metadata as an items tuple)."""
+    key = (kind, *fields.values())
+    data = _RECORDS.get(key)
+    if data is None:
+        if kind is Channel:
+            fields["metadata"] = dict(fields["metadata"])
+        data = _bounded_put(_RECORDS, key, _record_bytes(kind(**fields)))
+    return data
+
+
+class _EpisodeWriter:
+    """A chunked, indexed MCAP writer for one episode: the file ``mcap.writer.Writer`` writes, at a fraction of
+    its per-message cost.
+
+    The stock writer spends ~5 us per message (a Message dataclass, a BytesIO that seeks back to patch each record
+    length, per-message statistics and index tuples); a step here is 4-5 messages sharing one timestamp. So
+    :meth:`add_messages` takes a step's messages at once, packs each record header straight into the chunk buffer
+    (``struct.pack_into``) followed by the data, and keeps the message index as ints in arrays.
+
+    The chunk buffer is a bytearray reused from chunk to chunk and from episode to episode (a small pool): a fresh
+    1 MiB buffer per chunk, as the stock writer's BytesIO and a join of parts both are, costs the kernel a page
+    fault and a page clear per 4 KiB, which measured ~25 us per env step, more than all the encoding. Every other
+    record (header, schemas, channels, metadata, chunks, indexes, statistics, summary offsets,
+    footer) is written by mcap's own record classes, in the order and layout of ``mcap.writer.Writer`` (all
+    indexes, repeated schemas and channels, statistics, summary offsets, CRCs of chunks and summary): replaying
+    a log through the stock writer reproduces it byte for byte (a test does, with compression ``"none"``).
+    """
+
+    def __init__(self, stream: BinaryIO, *, chunk_size: int, compression: str) -> None:
+        self._stream = stream
+        self._buffer = _CHUNK_BUFFERS.pop() if _CHUNK_BUFFERS else bytearray()
+        self._position = 0  # bytes written so far: the offset of the next record
+        self._chunk_size = chunk_size
+        self._compression = "" if compression == "none" else compression
+        self._compress = _COMPRESS[compression]
+        self._schemas: list[bytes] = []  # Schema and Channel records, as written into the chunk and the summary
+        self._channels: list[bytes] = []
+        self._metadata_indexes: list[MetadataIndex] = []
+        self._chunk_indexes: list[ChunkIndex] = []
+        self._message_counts: dict[int, int] = {}  # channel id -> count, in order of each channel's first message
+        self._message_count = 0
+        self._start_time = self._end_time = 0
+        self._new_chunk()
+
+    def _new_chunk(self) -> None:
+        self._chunk_length = 0  # bytes of the chunk in progress, at the start of self._buffer
+        self._chunk_messages = 0
+        self._chunk_start_time = self._chunk_end_time = 0
+        # channel id -> flat (log_time, offset in the chunk) pairs; uint64 arrays hold them without objects.
+        self._index: dict[int, array[int]] = {}
+
+    def _write(self, data: bytes) -> None:
+        self._stream.write(data)
+        self._position += len(data)
+
+    def _add_to_chunk(self, data: bytes) -> None:
+        end = self._chunk_length + len(data)
+        self._buffer[self._chunk_length : end] = data  # grows the buffer when it is too short
+        self._chunk_length = end
+        if self._chunk_length > self._chunk_size:
+            self._finalize_chunk()
+
+    def start(self, library: str) -> None:
+        self._write(_MAGIC)
+        self._write(_record_bytes(Header(profile="", library=library)))
+
+    def register_schema(self, name: str, encoding: str, data: bytes) -> int:
+        schema_id = len(self._schemas) + 1
+        record = _cached_record(Schema, id=schema_id, name=name, encoding=encoding, data=data)
+        self._schemas.append(record)
+        self._add_to_chunk(record)
+        return schema_id
+
+    def register_channel(self, topic: str, message_encoding: str, schema_id: int, metadata: Mapping[str, str]) -> int:
+        channel_id = len(self._channels) + 1
+        record = _cached_record(
+            Channel,
+            id=channel_id,
+            topic=topic,
+            message_encoding=message_encoding,
+            schema_id=schema_id,
+            metadata=tuple(metadata.items()),
+        )
+        self._channels.append(record)
+        self._add_to_chunk(record)
+        return channel_id
+
+    def add_metadata(self, name: str, data: Mapping[str, str]) -> None:
+        record = _record_bytes(Metadata(name=name, metadata=dict(data)))
+        self._metadata_indexes.append(MetadataIndex(offset=self._position, length=len(record), name=name))
+        self._write(record)
+
+    def add_messages(self, log_time: int, messages: Sequence[tuple[int, bytes]]) -> None:
+        """Appends messages (channel id, data) with ``log_time == publish_time`` to the chunk in progress."""
+        if self._chunk_messages == 0:
+            self._chunk_start_time = log_time
+        elif log_time < self._chunk_start_time:
+            self._chunk_start_time = log_time
+        if log_time > self._chunk_end_time:
+            self._chunk_end_time = log_time
+        if self._message_count == 0:
+            self._start_time = log_time
+        elif log_time < self._start_time:
+            self._start_time = log_time
+        if log_time > self._end_time:
+            self._end_time = log_time
+        buffer, index, offset, pack_into = self._buffer, self._index, self._chunk_length, _MESSAGE_HEAD.pack_into
+        for channel_id, data in messages:
+            entries = index.get(channel_id)
+            if entries is None:
+                entries = index[channel_id] = array("Q")
+            entries.append(log_time)
+            entries.append(offset)
+            size = len(data)
+            end = offset + _MESSAGE_HEAD.size + size
+            if end > len(buffer):  # only while the pooled buffer is shorter than the chunks it has held
+                buffer.extend(bytes(max(end - len(buffer), self._chunk_size)))
+            pack_into(buffer, offset, _MESSAGE_OPCODE, _MESSAGE_LENGTH + size, channel_id, 0, log_time, log_time)
+            buffer[end - size : end] = data
+            offset = end
+        self._chunk_length = offset
+        self._chunk_messages += len(messages)
+        self._message_count += len(messages)
+        if offset > self._chunk_size:
+            self._finalize_chunk()
+
+    def _finalize_chunk(self) -> None:
+        if self._chunk_messages == 0:
+            return
+        size = self._chunk_length
+        with memoryview(self._buffer) as view, view[:size] as data:  # released before the buffer may grow
+            crc = zlib.crc32(data)
+            compressed = data.tobytes() if self._compress is None else self._compress(data)
+        chunk_start = self._position
+        self._write(
+            _record_bytes(
+                Chunk(
+                    message_start_time=self._chunk_start_time,
+                    message_end_time=self._chunk_end_time,
+                    uncompressed_size=size,
+                    uncompressed_crc=crc,
+                    compression=self._compression,
+                    data=compressed,
+                )
+            )
+        )
+        index_start = self._position
+        offsets: dict[int, int] = {}
+        records: list[bytes] = []
+        position = index_start
+        counts = self._message_counts
+        for channel_id, entries in self._index.items():
+            counts[channel_id] = counts.get(channel_id, 0) + len(entries) // 2  # (log_time, offset) per message
+            if sys.byteorder != "little":
+                entries.byteswap()
+            body = entries.tobytes()
+            records += (_MESSAGE_INDEX_HEAD.pack(Opcode.MESSAGE_INDEX, 6 + len(body), channel_id, len(body)), body)
+            offsets[channel_id] = position
+            position += _MESSAGE_INDEX_HEAD.size + len(body)
+        self._write(b"".join(records))
+        self._chunk_indexes.append(
+            ChunkIndex(
+                message_start_time=self._chunk_start_time,
+                message_end_time=self._chunk_end_time,
+                chunk_start_offset=chunk_start,
+                chunk_length=index_start - chunk_start,
+                message_index_offsets=offsets,
+                message_index_length=position - index_start,
+                compression=self._compression,
+                compressed_size=len(compressed),
+                uncompressed_size=size,
+            )
+        )
+        self._new_chunk()
+
+    def finish(self) -> None:
+        """Writes the last chunk, the data end, the summary (schemas, channels, statistics, chunk and metadata
+        indexes, summary offsets), the footer and the closing magic. Does not close the stream."""
+        self._finalize_chunk()
+        self._write(_record_bytes(DataEnd(data_section_crc=0)))
+        summary_start = self._position
+        summary = RecordBuilder()
+        groups: list[SummaryOffset] = []
+        statistics = Statistics(
+            attachment_count=0,
+            channel_count=len(self._channels),
+            channel_message_counts=self._message_counts,
+            chunk_count=len(self._chunk_indexes),
+            message_count=self._message_count,
+            message_end_time=self._end_time,
+            message_start_time=self._start_time,
+            metadata_count=len(self._metadata_indexes),
+            schema_count=len(self._schemas),
+        )
+        for opcode, records in (
+            (Opcode.SCHEMA, self._schemas),
+            (Opcode.CHANNEL, self._channels),
+            (Opcode.STATISTICS, [statistics]),
+            (Opcode.CHUNK_INDEX, self._chunk_indexes),
+            (Opcode.ATTACHMENT_INDEX, []),
+            (Opcode.METADATA_INDEX, self._metadata_indexes),
+        ):
+            group_start = summary.count
+            for record in records:
+                if isinstance(record, bytes):
+                    summary.write(record)
+                else:
+                    record.write(summary)
+            groups.append(SummaryOffset(opcode, summary_start + group_start, summary.count - group_start))
+        summary_offset_start = summary_start + summary.count
+        for group in groups:
+            group.write(summary)
+        data = summary.end()
+        # The footer CRC covers the summary and the footer up to the CRC field (its last 4 bytes).
+        footer = Footer(
+            summary_start=summary_start if data else 0, summary_offset_start=summary_offset_start, summary_crc=0
+        )
+        footer.summary_crc = zlib.crc32(_record_bytes(footer)[:-4], zlib.crc32(data))
+        self._write(data)
+        self._write(_record_bytes(footer))
+        self._write(_MAGIC)
+        self._release_buffer()
+
+    def _release_buffer(self) -> None:
+        """Returns the chunk buffer to the pool (a few, of bounded size: enough for loggers open side by side)."""
+        buffer, self._buffer = self._buffer, bytearray()
+        if len(_CHUNK_BUFFERS) < 4 and len(buffer) <= 4 * max(self._chunk_size, 1 << 20):
+            _CHUNK_BUFFERS.append(buffer)
+
+
 class EpisodeLogger:
     """Writes one episode to one MCAP file with Foxglove protobuf schemas (topics in the module docstring).
 
@@ -281,7 +675,7 @@ class EpisodeLogger:
             log.log_outcome({"outcome": "success", "steps": n}, t)
 
     Args:
-        path: Output file (``.mcap``); overwritten.
+        path: Output file (``.mcap``); an existing file there is replaced.
         scene: The static scene, logged once on ``/scene`` and as JSON in the ``scenebench.log`` record.
         metadata: Run metadata (scene, suite, seed, policy, package version, ...), str -> str, written verbatim
             as the ``scenebench`` metadata record.
@@ -321,8 +715,8 @@ class EpisodeLogger:
         if len(goal) != 2 or not all(math.isfinite(float(g)) for g in goal):
             raise LogFormatError(f"goal {goal!r} must be a finite (x, y) pair in metres")
         goal_xy = (float(goal[0]), float(goal[1]))
-        if compression not in _COMPRESSION:
-            raise LogFormatError(f"compression {compression!r} is unknown; use one of {sorted(_COMPRESSION)}")
+        if compression not in _COMPRESSIONS:
+            raise LogFormatError(f"compression {compression!r} is unknown; use one of {sorted(_COMPRESSIONS)}")
         for key, value in metadata.items():
             if not isinstance(key, str) or not isinstance(value, str):
                 raise LogFormatError(
@@ -333,30 +727,36 @@ class EpisodeLogger:
         self._map_layout: tuple[tuple[int, ...], np.dtype] | None = None
         self._closed = False
 
+        if self.path.is_file() and not self.path.is_symlink():
+            # A new file instead of truncating the old one: ext4 flushes a truncated-and-rewritten file on close
+            # (auto_da_alloc), which made overwriting an episode log ~4x slower than writing a new one.
+            self.path.unlink()
         self._file: BinaryIO = open(self.path, "wb")
         try:
-            self._writer = McapWriter(self._file, chunk_size=chunk_size, compression=_COMPRESSION[compression])
-            self._writer.start(profile="", library=f"scenebench/{_package_version()} mcap-python")
+            self._writer = _EpisodeWriter(self._file, chunk_size=chunk_size, compression=compression)
+            self._writer.start(library=f"scenebench/{_package_version()} mcap-python")
             self._schema_ids: dict[str, int] = {}
             self._channels = {topic: self._register(topic, schema) for topic, schema in TOPICS.items()}
-            self._writer.add_metadata(_USER_METADATA, dict(metadata))
+            scene_json, scene_update = _scene_records(scene)
+            self._writer.add_metadata(_USER_METADATA, metadata)
             self._writer.add_metadata(
                 _LOG_METADATA,
                 {
                     "format_version": str(LOG_FORMAT_VERSION),
                     "writer": f"scenebench {_package_version()}",
-                    "lidar_angles": json.dumps(angles.tolist()),
+                    "lidar_angles": _angles_json(angles),
                     "range_max": repr(float(range_max)),
                     "goal": json.dumps(goal_xy),
                     "local_map_resolution": repr(self._resolution),
                     "scene_id": scene.id,
-                    "scene_json": scene_to_json(scene),
+                    "scene_json": scene_json,
                     "time": "simulated, ns since episode start (log_time == publish_time)",
                 },
             )
-            self._write("/scene", 0, _scene_update(scene).SerializeToString())
             goal_msg = PoseInFrame(timestamp=_timestamp(0), frame_id=WORLD_FRAME, pose=_pose(*goal_xy, 0.0))
-            self._write("/goal", 0, goal_msg.SerializeToString())
+            self._writer.add_messages(
+                0, ((self._channels["/scene"], scene_update), (self._channels["/goal"], goal_msg.SerializeToString()))
+            )
             self._build_templates(angles)
         except BaseException:
             self.close()
@@ -366,27 +766,18 @@ class EpisodeLogger:
         """Registers ``topic`` with its schema (each schema once) and returns the channel id."""
         if topic == "/local_map" and metadata is None:
             return 0  # registered with the first map, whose shape and dtype go into the channel metadata
+        encoding, data = _schema(schema_name)
         schema_id = self._schema_ids.get(schema_name)
-        json_schema = schema_name.startswith("scenebench.")
         if schema_id is None:
-            if json_schema:
-                body = _COMMAND_SCHEMA if schema_name == "scenebench.Command" else _OUTCOME_SCHEMA
-                schema_id = self._writer.register_schema(schema_name, "jsonschema", json.dumps(body).encode())
-            else:
-                fds = build_file_descriptor_set(_PROTO_CLASSES[schema_name]).SerializeToString()
-                schema_id = self._writer.register_schema(schema_name, "protobuf", fds)
-            self._schema_ids[schema_name] = schema_id
-        return self._writer.register_channel(
-            topic, "json" if json_schema else "protobuf", schema_id, dict(metadata or {})
-        )
-
-    def _write(self, topic: str, ns: int, data: bytes) -> None:
-        self._writer.add_message(self._channels[topic], ns, data, ns)
+            schema_id = self._schema_ids[schema_name] = self._writer.register_schema(schema_name, encoding, data)
+        message_encoding = "json" if encoding == "jsonschema" else "protobuf"
+        return self._writer.register_channel(topic, message_encoding, schema_id, metadata or {})
 
     def _build_templates(self, angles: np.ndarray) -> None:
-        """Message objects reused every step, and the constant bytes of the hand-encoded LaserScan."""
-        self._tf = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME)
-        self._pose_msg = PoseInFrame(frame_id=WORLD_FRAME)
+        """The constant bytes of the hand-encoded per-step messages (a protobuf message is the concatenation of its
+        fields, so constant fields are encoded once and each step adds timestamp, pose, ranges or cells)."""
+        self._tf_frames = FrameTransform(parent_frame_id=WORLD_FRAME, child_frame_id=BASE_FRAME).SerializeToString()
+        self._pose_frame = PoseInFrame(frame_id=WORLD_FRAME).SerializeToString() + _POSE_IN_FRAME_POSE
         head = LaserScan(
             frame_id=BASE_FRAME,
             pose=_pose(0.0, 0.0, 0.0),
@@ -395,6 +786,8 @@ class EpisodeLogger:
         )
         # The ranges field (packed doubles) and the timestamp field are appended per step.
         self._scan_head = head.SerializeToString() + _tag(LaserScan.RANGES_FIELD_NUMBER) + _varint(8 * self._n_beams)
+        channels = self._channels
+        self._step_channels = (channels["/tf"], channels["/robot/pose"], channels["/scan"], channels["/cmd_vel"])
 
     def log_step(
         self,
@@ -433,27 +826,10 @@ class EpisodeLogger:
                 f"ranges has shape {ranges.shape}, expected ({self._n_beams},) to match lidar_angles"
             )
         x, y, yaw = float(pose[0]), float(pose[1]), float(pose[2])
-        sec, nanos = divmod(ns, 1_000_000_000)
         qz, qw = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
-        # LaserScan and Grid both keep their timestamp in field 1.
-        stamp = Timestamp(seconds=sec, nanos=nanos).SerializeToString()
-        stamp = b"".join((_STAMP_TAG, _varint(len(stamp)), stamp))
+        stamp = _stamp_field(ns)
         # The map is encoded (and checked) before anything is written, so a rejected step leaves no trace.
         grid = None if local_map is None else self._grid_bytes(local_map, stamp)
-
-        tf = self._tf
-        tf.timestamp.seconds, tf.timestamp.nanos = sec, nanos
-        tf.translation.x, tf.translation.y = x, y
-        tf.rotation.z, tf.rotation.w = qz, qw
-        self._write("/tf", ns, tf.SerializeToString())
-
-        pm = self._pose_msg
-        pm.timestamp.seconds, pm.timestamp.nanos = sec, nanos
-        pm.pose.position.x, pm.pose.position.y = x, y
-        pm.pose.orientation.z, pm.pose.orientation.w = qz, qw
-        self._write("/robot/pose", ns, pm.SerializeToString())
-
-        self._write("/scan", ns, b"".join((self._scan_head, ranges.astype("<f8").tobytes(), stamp)))
 
         v, w = float(command[0]), float(command[1])
         if math.isfinite(v) and math.isfinite(w):
@@ -461,10 +837,17 @@ class EpisodeLogger:
             cmd = f'{{"v": {v!r}, "w": {w!r}}}'.encode()
         else:
             cmd = json.dumps({"v": v, "w": w}).encode()
-        self._write("/cmd_vel", ns, cmd)
-
+        tf_channel, pose_channel, scan_channel, cmd_channel = self._step_channels
+        messages = [
+            (tf_channel, b"".join((stamp, self._tf_frames, _TF_POSE(x, y, qz, qw)))),
+            (pose_channel, b"".join((stamp, self._pose_frame, _POSE_FIELDS(x, y, qz, qw)))),
+            # float32 ranges widen exactly to the schema's doubles; the array's buffer joins without a bytes copy.
+            (scan_channel, b"".join((self._scan_head, ranges.astype("<f8"), stamp))),
+            (cmd_channel, cmd),
+        ]
         if grid is not None:
-            self._write("/local_map", ns, grid)
+            messages.append((self._channels["/local_map"], grid))
+        self._writer.add_messages(ns, messages)
 
     def _grid_bytes(self, local_map: np.ndarray, stamp: bytes) -> bytes:
         m = np.asarray(local_map)
@@ -493,9 +876,8 @@ class EpisodeLogger:
         # several times faster than a transposed copy of the whole cube.
         for k in range(self._map_hwc[2]):
             cells[:, :, k] = cube[k, ::-1]
-        data = cells.data.cast("B")
-        head = self._grid_heads[cube.dtype]
-        return b"".join((head, stamp, self._grid_data_tag, _varint(len(data)), data))
+        head, data_key = self._grid_heads[cube.dtype]
+        return b"".join((head, stamp, data_key, cells.data.cast("B")))
 
     def _start_maps(self, m: np.ndarray) -> None:
         if m.ndim not in (2, 3) or m.dtype.name not in _MAP_DTYPES or 0 in m.shape:
@@ -515,8 +897,9 @@ class EpisodeLogger:
         }
         self._channels["/local_map"] = self._register("/local_map", TOPICS["/local_map"], channel_meta)
         self._cells: dict[np.dtype, np.ndarray] = {}
-        # Everything but timestamp and data, per cell type: binary maps travel as UINT8 (bool and uint8 too).
-        self._grid_heads: dict[np.dtype, bytes] = {}
+        # Per cell type, everything before the timestamp and the key and length of the cell data (constant: all
+        # maps of an episode share a shape). Binary maps travel as UINT8 (bool and uint8 too).
+        self._grid_heads: dict[np.dtype, tuple[bytes, bytes]] = {}
         for dtype, cell_type in (
             (np.dtype(np.bool_), PackedElementField.UINT8),
             (np.dtype(np.uint8), PackedElementField.UINT8),
@@ -533,8 +916,8 @@ class EpisodeLogger:
                 cell_stride=c * size,
                 fields=[PackedElementField(name=n, offset=k * size, type=cell_type) for k, n in enumerate(layers)],
             )
-            self._grid_heads[dtype] = grid.SerializeToString()
-        self._grid_data_tag = _tag(Grid.DATA_FIELD_NUMBER)
+            data_key = _tag(Grid.DATA_FIELD_NUMBER) + _varint(h * w * c * size)
+            self._grid_heads[dtype] = (grid.SerializeToString(), data_key)
 
     def log_outcome(self, outcome: Mapping[str, Any], t: float) -> None:
         """Logs the episode outcome as JSON on ``/outcome``.
@@ -561,7 +944,7 @@ class EpisodeLogger:
             raise LogFormatError(
                 f"outcome {outcome!r} is not JSON ({err}); use str, numbers, lists, dicts and None for missing values"
             ) from None
-        self._write("/outcome", ns, text.encode())
+        self._writer.add_messages(ns, ((self._channels["/outcome"], text.encode()),))
 
     def close(self) -> None:
         """Finishes the file (chunks, summary, indexes, footer) and closes it; calling it again does nothing."""
@@ -630,9 +1013,6 @@ class EpisodeLog:
     def steps(self) -> int:
         """Number of logged steps T."""
         return len(self.times)
-
-
-_MAGIC = b"\x89MCAP0\r\n"
 
 
 class _Collector:
@@ -797,9 +1177,9 @@ def _assemble(collector: _Collector, log_meta: dict[str, str], n: int, damage: s
         "local_maps": maps,
         "local_map_steps": map_steps,
     }
-    for array in fields.values():
-        if array is not None:
-            array.flags.writeable = False
+    for values in fields.values():
+        if values is not None:
+            values.flags.writeable = False
     return EpisodeLog(
         **fields,
         outcome=collector.outcome,

@@ -2,12 +2,14 @@
 
 A synthetic episode with DESIGN.md's default sensor (360 beams over 360 degrees, 3.5 m) and a binary 3 x 60 x 60
 float32 local map (a ring of obstacle pixels that moves with the robot, the position disc and a goal disc) is
-logged with zstd chunk compression. The time covers ``log_step`` and the final ``close`` (compression of the last
-chunk and the summary), divided by the number of steps; the step inputs are prepared beforehand. The file size
-is reported per 1,000 steps, and the cost against the 0.5 ms env step that the 15 % budget of the benchmark issue
-refers to.
+logged with zstd chunk compression, in episodes of ``--episode-steps`` steps (one file each, as ``NavEnv`` writes
+them), the map on every ``--log-map-every``-th step. The time covers opening each logger (schemas, metadata,
+scene), ``log_step``, the outcome and ``close`` (compression of the last chunk and the summary), divided by the
+number of steps; the step inputs are prepared beforehand. The file size is reported per 1,000 steps, and the cost
+against the 0.5 ms env step that the 15 % budget of the benchmark issue refers to (``perf/sim.py`` measures that
+budget on the env itself).
 
-    .venv/bin/python perf/mcap_log.py [--steps 2000] [--repeats 3]
+    .venv/bin/python perf/mcap_log.py [--steps 2000] [--episode-steps 120] [--log-map-every 1] [--repeats 3]
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from benchmark.log import EpisodeLogger, read_episode
+from benchmark.log import _ZSTD_LEVEL, EpisodeLogger, read_episode
 from scenegen.scene import Obstacle, Scene
 
 ENV_STEP_S = 0.5e-3
@@ -53,22 +55,32 @@ def synthetic_inputs(steps: int, beams: int, rng: np.random.Generator) -> list[t
     return inputs
 
 
-def measure(path: Path, inputs: list[tuple], scene: Scene, beams: int) -> float:
-    """Seconds per step for logging ``inputs`` into ``path``."""
+def measure(folder: Path, inputs: list[tuple], scene: Scene, beams: int, episode_steps: int, map_every: int) -> float:
+    """Seconds per step for logging ``inputs`` as episodes of ``episode_steps`` steps, one file each in ``folder``."""
     angles = np.linspace(-np.pi, np.pi, beams, endpoint=False)
     start = time.perf_counter()
-    with EpisodeLogger(
-        path, scene=scene, metadata={"policy": "perf"}, lidar_angles=angles, range_max=3.5, goal=(8.0, 8.0)
-    ) as log:
-        for t, pose, ranges, command, local_map in inputs:
-            log.log_step(t, pose, ranges, command, local_map)
-        log.log_outcome({"outcome": "timeout", "steps": len(inputs)}, inputs[-1][0])
+    for first in range(0, len(inputs), episode_steps):
+        episode = inputs[first : first + episode_steps]
+        with EpisodeLogger(
+            folder / f"episode_{first // episode_steps:04d}.mcap",
+            scene=scene,
+            metadata={"policy": "perf", "episode": str(first // episode_steps)},
+            lidar_angles=angles,
+            range_max=3.5,
+            goal=(8.0, 8.0),
+        ) as log:
+            for k, (t, pose, ranges, command, local_map) in enumerate(episode):
+                with_map = map_every > 0 and k % map_every == 0
+                log.log_step(t - episode[0][0], pose, ranges, command, local_map if with_map else None)
+            log.log_outcome({"outcome": "timeout", "steps": len(episode)}, episode[-1][0] - episode[0][0])
     return (time.perf_counter() - start) / len(inputs)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=2000)
+    parser.add_argument("--episode-steps", type=int, default=120, help="steps per episode file")
+    parser.add_argument("--log-map-every", type=int, default=1, help="log the local map every k-th step (0: never)")
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
     beams = 360
@@ -78,14 +90,19 @@ def main() -> None:
     )
     inputs = synthetic_inputs(args.steps, beams, np.random.default_rng(0))
     with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "episode.mcap"
-        measure(path, inputs[:100], scene, beams)  # warm-up: imports, protobuf classes
-        per_step = min(measure(path, inputs, scene, beams) for _ in range(args.repeats))
-        size = path.stat().st_size
+        folder = Path(tmp)
+        measure(folder, inputs[:100], scene, beams, args.episode_steps, args.log_map_every)  # warm-up: imports, caches
+        for path in folder.glob("*.mcap"):
+            path.unlink()
+        per_step = min(
+            measure(folder, inputs, scene, beams, args.episode_steps, args.log_map_every) for _ in range(args.repeats)
+        )
+        paths = sorted(folder.glob("*.mcap"))
+        size = sum(path.stat().st_size for path in paths)
         start = time.perf_counter()
-        log = read_episode(path)
+        steps = sum(read_episode(path).steps for path in paths)
         read_s = time.perf_counter() - start
-        assert log.steps == args.steps
+        assert steps == args.steps
     us = per_step * 1e6
     print(
         json.dumps(
@@ -95,7 +112,9 @@ def main() -> None:
                 "steps": args.steps,
                 "beams": beams,
                 "local_map": [3, 60, 60],
-                "compression": "zstd",
+                "episode_steps": args.episode_steps,
+                "log_map_every": args.log_map_every,
+                "compression": f"zstd level {_ZSTD_LEVEL}",
                 "us_per_log_step": round(us, 1),
                 "bytes_per_1000_steps": round(size * 1000 / args.steps),
                 "overhead_vs_0_5ms_env_step": round(per_step / ENV_STEP_S, 3),

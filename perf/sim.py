@@ -111,7 +111,8 @@ def main() -> None:
                 "logging_cost": round(off / on - 1.0, 3),
                 "log_map_every": args.log_map_every,
                 "mean_episode_steps": round(2 * args.steps / max(len(EPISODES), 1)),
-                "mcap_bytes_per_1000_steps": round(total_bytes / args.steps * 1000),
+                # Every round replays the same episodes into the same files, so the files hold one round's steps.
+        "mcap_bytes_per_1000_steps": round(total_bytes / (args.steps // args.rounds) * 1000),
                 "targets": {"env_over_raw": 0.75, "logging_cost": 0.15},
             }
         )

@@ -2,14 +2,20 @@
 
 from __future__ import annotations
 
+import io
 import json
 import math
+import zlib
 from pathlib import Path
 
 import numpy as np
 import pytest
 import shapely
+import zstandard
 from mcap.reader import make_reader
+from mcap.records import Channel, Chunk, DataEnd, Header, Message, MessageIndex, Metadata, Schema
+from mcap.stream_reader import StreamReader
+from mcap.writer import CompressionType, Writer
 from mcap_protobuf.decoder import DecoderFactory
 
 from benchmark.errors import LogFormatError, ObservationError
@@ -357,3 +363,118 @@ def test_maps_on_some_steps_read_back_with_their_step_indices(tmp_path: Path) ->
     assert episode.steps == 10
     np.testing.assert_array_equal(episode.local_map_steps, [0, 3, 7])
     np.testing.assert_array_equal(episode.local_maps, np.stack([maps[0], maps[3], maps[7]]))
+
+
+def _replay_through_stock_writer(path: Path, **writer_kwargs) -> bytes:
+    """The file mcap.writer.Writer writes from the records of ``path`` (up to the data end), in file order."""
+    out = io.BytesIO()
+    writer = Writer(out, **writer_kwargs)
+    with path.open("rb") as stream:
+        for record in StreamReader(stream, validate_crcs=True).records:
+            if isinstance(record, Header):
+                writer.start(record.profile, record.library)
+            elif isinstance(record, Schema):
+                assert writer.register_schema(record.name, record.encoding, record.data) == record.id
+            elif isinstance(record, Channel):
+                channel_id = writer.register_channel(
+                    record.topic, record.message_encoding, record.schema_id, record.metadata
+                )
+                assert channel_id == record.id
+            elif isinstance(record, Metadata):
+                writer.add_metadata(record.name, record.metadata)
+            elif isinstance(record, Message):
+                writer.add_message(
+                    record.channel_id, record.log_time, record.data, record.publish_time, record.sequence
+                )
+            elif isinstance(record, DataEnd):
+                break
+    writer.finish()
+    return out.getvalue()
+
+
+def test_file_is_byte_for_byte_what_the_stock_mcap_writer_writes(tmp_path: Path) -> None:
+    """The lean writer lays the file out as mcap.writer.Writer does: chunk, message indexes, summary, footer."""
+    ep = _episode(40)
+    path = tmp_path / "episode.mcap"
+    _write(path, ep, {"outcome": "success", "steps": 40}, compression="none")
+
+    assert _replay_through_stock_writer(path, compression=CompressionType.NONE) == path.read_bytes()
+
+
+def test_every_index_of_a_multi_chunk_file_points_at_its_record(tmp_path: Path) -> None:
+    ep = _episode(120)
+    path = tmp_path / "chunks.mcap"
+    _write(path, ep, {"outcome": "success"}, chunk_size=128 * 1024)
+    data = path.read_bytes()
+
+    def record_at(buffer: bytes, offset: int):
+        return next(iter(StreamReader(io.BytesIO(buffer[offset:]), skip_magic=True, emit_chunks=True).records))
+
+    with path.open("rb") as stream:
+        summary = make_reader(stream).get_summary()
+    assert summary is not None and len(summary.chunk_indexes) > 3
+    stats = summary.statistics
+    messages = [m for m in StreamReader(io.BytesIO(data), validate_crcs=True).records if isinstance(m, Message)]
+    counts: dict[int, int] = {}
+    for m in messages:
+        counts[m.channel_id] = counts.get(m.channel_id, 0) + 1
+    assert (stats.message_count, stats.chunk_count, stats.channel_message_counts) == (
+        len(messages),
+        len(summary.chunk_indexes),
+        counts,
+    )
+    assert (stats.message_start_time, stats.message_end_time) == (0, max(m.log_time for m in messages))
+    seen = 0
+    for chunk_index in summary.chunk_indexes:
+        chunk = record_at(data, chunk_index.chunk_start_offset)
+        assert isinstance(chunk, Chunk) and chunk.compression == "zstd"
+        assert len(chunk.data) == chunk_index.compressed_size
+        assert (chunk.message_start_time, chunk.message_end_time) == (
+            chunk_index.message_start_time,
+            chunk_index.message_end_time,
+        )
+        content = zstandard.decompress(chunk.data, chunk.uncompressed_size)
+        assert len(content) == chunk_index.uncompressed_size and zlib.crc32(content) == chunk.uncompressed_crc
+        index_end = chunk_index.chunk_start_offset + chunk_index.chunk_length + chunk_index.message_index_length
+        for channel_id, offset in chunk_index.message_index_offsets.items():
+            assert chunk_index.chunk_start_offset + chunk_index.chunk_length <= offset < index_end
+            index = record_at(data, offset)
+            assert isinstance(index, MessageIndex) and index.channel_id == channel_id
+            for log_time, message_offset in index.records:
+                message = record_at(content, message_offset)
+                assert isinstance(message, Message)
+                assert (message.channel_id, message.log_time, message.publish_time) == (channel_id, log_time, log_time)
+                seen += 1
+    assert seen == len(messages)
+
+
+@pytest.mark.parametrize("compression", ["lz4", "none"])
+def test_other_chunk_compressions_round_trip(tmp_path: Path, compression: str) -> None:
+    ep = _episode(30)
+    path = tmp_path / f"{compression}.mcap"
+    _write(path, ep, {"outcome": "success"}, compression=compression, chunk_size=64 * 1024)
+    log = read_episode(path)
+    assert log.complete and log.steps == 30
+    _assert_prefix(log, ep, 30)
+
+
+def test_loggers_open_side_by_side_and_overwritten_files_read_back(tmp_path: Path) -> None:
+    """Several envs log at once (chunk buffers are pooled per process); an existing log is replaced."""
+    eps = [_episode(60, seed) for seed in range(3)]
+    paths = [tmp_path / f"ep{k}.mcap" for k in range(3)]
+    paths[1].write_bytes(b"an older, longer file" * 100_000)
+    logs = [
+        EpisodeLogger(
+            p, scene=_scene(), metadata=META, lidar_angles=ANGLES, range_max=3.5, goal=GOAL, chunk_size=50_000
+        )
+        for p in paths
+    ]
+    for k in range(60):
+        for log, ep in zip(logs, eps, strict=True):
+            log.log_step(ep["times"][k], tuple(ep["poses"][k]), ep["scans"][k], tuple(ep["commands"][k]), ep["maps"][k])
+    for log in logs:
+        log.close()
+    for path, ep in zip(paths, eps, strict=True):
+        log = read_episode(path)
+        assert log.complete and log.steps == 60
+        _assert_prefix(log, ep, 60)
