@@ -11,6 +11,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from benchmark import analysis_cli
 from benchmark import cli as benchmark_cli
 from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli
@@ -45,7 +46,9 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--suite", default=DEFAULT_SUITE, help=f"suite to build (default: {DEFAULT_SUITE})")
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
-    scenegen_cli.register_similarity(sub)
+    similarity = scenegen_cli.register_similarity(sub)
+    analysis_cli.register_similarity_run(similarity)
+    analysis_cli.register_fit(sub)
     scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)
     return parser

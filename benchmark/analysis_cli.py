@@ -1,0 +1,75 @@
+"""CLI of the run analysis: ``scenebench similarity run`` and ``scenebench fit`` (thin layers over
+:mod:`benchmark.analysis`). Errors are :class:`~benchmark.analysis.AnalysisError` (a ``ScenebenchError``), which
+the entry point prints as one line with exit code 2."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from benchmark.analysis import AnalysisError, fit_runs, similarity_for_run
+from metrics.similarity import CoarseSearch
+
+__all__ = ["register_fit", "register_similarity_run"]
+
+
+def _cmd_similarity_run(args: argparse.Namespace) -> int:
+    if args.angle_step < 1 or 360 % args.angle_step:
+        raise AnalysisError(f"--angle-step {args.angle_step} must divide 360 (1, 2, 5, 10, ...)")
+    table = similarity_for_run(
+        args.run_dir,
+        args.train_scene,
+        args.agent,
+        args.spacing,
+        n_max=args.n_max,
+        style=args.style,
+        degenerate=args.degenerate,
+        angles=tuple(range(args.angle_step, 361, args.angle_step)),
+        coarse=CoarseSearch() if args.coarse else None,
+        max_maps=args.max_maps,
+        seed=args.seed,
+        device=args.device,
+    )
+    cols = ["policy", "scene", "ss_local", "ss_test", "ss_train", "ss_global", "l1", "l2", "n_maps"]
+    print(table[cols].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
+    print(f"\nwrote {Path(args.run_dir) / 'similarity.parquet'}")
+    return 0
+
+
+def register_similarity_run(similarity_subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``similarity run RUN_DIR --train-scene SUITE/SCENE [--agent DIR] [--spacing M]`` to the ``similarity``
+    subparsers (:func:`scenegen.cli.register_similarity` returns them); returns the new parser."""
+    p = similarity_subparsers.add_parser("run", help="SS_local, SS_global, l1, l2 per (policy, scene) of a run")
+    p.add_argument("run_dir", help="run folder (scenebench run --out), with MCAP logs")
+    p.add_argument("--train-scene", required=True, help="training scene SUITE/SCENE, e.g. paper12-v0/a")
+    p.add_argument("--agent", default=None, help="agent folder with visits.npy (Eq. 13 weights); default unweighted")
+    p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between local maps (default 0.25)")
+    p.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13 (default: 95th pct of visit counts)")
+    p.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
+    p.add_argument("--degenerate", choices=("opencv", "skip"), default="opencv", help="constant local maps")
+    p.add_argument("--angle-step", type=int, default=1, help="rotation step of Eq. 14, degrees (default 1)")
+    p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
+    p.add_argument("--max-maps", type=int, default=None, help="at most this many maps per (policy, scene)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the --max-maps draw")
+    p.add_argument("--device", default="cpu", help="torch device of the matcher (cpu, cuda)")
+    p.set_defaults(func=_cmd_similarity_run)
+    return p
+
+
+def _cmd_fit(args: argparse.Namespace) -> int:
+    page = fit_runs(args.run_dirs, args.similarity, args.out, seed=args.seed, n_boot=args.n_boot, bins=args.bins)
+    print(f"wrote {page}")
+    return 0
+
+
+def register_fit(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``fit RUN_DIR... [--similarity FILE] --out REPORT_DIR`` to the top-level subparsers; returns it."""
+    p = sub.add_parser("fit", help="fit SR against similarity and complexity; write tables, plots, report.html")
+    p.add_argument("run_dirs", nargs="+", help="run folders (episodes pooled)")
+    p.add_argument("--similarity", default=None, help="similarity table (Parquet/CSV); default each run's own")
+    p.add_argument("--out", required=True, help="report folder")
+    p.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
+    p.add_argument("--n-boot", type=int, default=1000, help="bootstrap resamples (default 1000)")
+    p.add_argument("--bins", type=int, default=9, help="bins of the binned view (default 9, as the paper)")
+    p.set_defaults(func=_cmd_fit)
+    return p

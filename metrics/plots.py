@@ -1,0 +1,131 @@
+"""PNG plots of the report (matplotlib, Agg backend): the paper's Figs. "simulation" and "metrics" and more.
+
+Every function draws from one declared table (the ones :func:`metrics.report.build_tables` returns) and writes one
+PNG; none computes statistics of its own, so a plot shows exactly the numbers of its table.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+__all__ = [
+    "plot_binned",
+    "plot_per_scene",
+    "plot_predictor_comparison",
+    "plot_ranking",
+    "plot_sr_vs_metrics",
+    "plot_sr_vs_ss_local",
+]
+
+DPI = 110
+
+
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return path
+
+
+def plot_sr_vs_ss_local(points: pd.DataFrame, colour_by: str, path: Path, x: str = "ss_local") -> Path:
+    """Scatter of SR (with Wilson bars) against ``x`` per (policy, scene), coloured by ``colour_by`` (Fig. a, b).
+
+    Args:
+        points: Point table: ``sr``, ``sr_low``, ``sr_high``, ``x`` and ``colour_by`` columns.
+        colour_by: ``"policy"`` or ``"scene"``.
+        path: PNG to write.
+        x: Predictor column.
+    """
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    cmap = plt.get_cmap("tab20")
+    for i, (key, part) in enumerate(points.groupby(colour_by, sort=True)):
+        err = np.vstack([part["sr"] - part["sr_low"], part["sr_high"] - part["sr"]])
+        ax.errorbar(part[x], part["sr"], yerr=err, fmt="o", ms=5, capsize=2, color=cmap(i % 20), label=str(key))
+    ax.set_xlabel(x)
+    ax.set_ylabel("success rate")
+    ax.set_ylim(-0.05, 1.05)
+    ax.invert_xaxis()
+    ax.legend(title=colour_by, fontsize=7, ncol=2, loc="best")
+    ax.set_title(f"SR vs {x}, by {colour_by}")
+    return _save(fig, path)
+
+
+def plot_binned(bins: pd.DataFrame, path: Path, x: str = "ss_local") -> Path:
+    """Mean and std of SR per equal-width bin of ``x`` (Fig. c); ``bins`` from :func:`metrics.stats.binned`."""
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    full = bins[bins["n"] > 0]
+    ax.errorbar(full["centre"], full["mean"], yerr=full["std"].fillna(0), fmt="s-", capsize=3)
+    for _, row in full.iterrows():
+        ax.annotate(f"n={int(row['n'])}", (row["centre"], row["mean"]), fontsize=7, xytext=(3, 3),
+                    textcoords="offset points")  # fmt: skip
+    ax.set_xlabel(f"{x} (bin centre)")
+    ax.set_ylabel("success rate, mean ± std")
+    ax.invert_xaxis()
+    ax.set_title(f"SR in {len(bins)} equal bins of {x}")
+    return _save(fig, path)
+
+
+def plot_per_scene(per_scene: pd.DataFrame, path: Path) -> Path:
+    """Mean and std over policies of SR and SS_local per scene (Fig. d)."""
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ax.errorbar(per_scene["ss_local_mean"], per_scene["sr_mean"], xerr=per_scene["ss_local_std"].fillna(0),
+                yerr=per_scene["sr_std"].fillna(0), fmt="o", capsize=3)  # fmt: skip
+    for _, row in per_scene.iterrows():
+        ax.annotate(str(row["scene"]), (row["ss_local_mean"], row["sr_mean"]), xytext=(4, 4),
+                    textcoords="offset points")  # fmt: skip
+    ax.set_xlabel("ss_local, mean ± std over policies")
+    ax.set_ylabel("success rate, mean ± std")
+    ax.invert_xaxis()
+    ax.set_title("per scene")
+    return _save(fig, path)
+
+
+def plot_sr_vs_metrics(points: pd.DataFrame, path: Path, metrics: tuple[str, ...] = ("l1", "l2", "ss_global")) -> Path:
+    """SR against the Discussion's baselines and SS_global, one panel each (Fig. "metrics")."""
+    present = [m for m in metrics if m in points]
+    fig, axes = plt.subplots(1, max(len(present), 1), figsize=(4 * max(len(present), 1), 3.6), squeeze=False)
+    cmap = plt.get_cmap("tab10")
+    for ax, m in zip(axes[0], present, strict=False):
+        for i, (key, part) in enumerate(points.groupby("policy", sort=True)):
+            ax.plot(part[m], part["sr"], "o", color=cmap(i % 10), label=str(key))
+        ax.set_xlabel(m)
+        ax.set_ylabel("success rate")
+        ax.set_ylim(-0.05, 1.05)
+    axes[0][0].legend(fontsize=7)
+    return _save(fig, path)
+
+
+def plot_predictor_comparison(comparison: pd.DataFrame, path: Path) -> Path:
+    """Bars of leave-one-scene-out deviance explained and rank correlation per predictor set."""
+    fig, axes = plt.subplots(1, 2, figsize=(10, max(3, 0.28 * len(comparison) + 1)), sharey=True)
+    y = np.arange(len(comparison))
+    axes[0].barh(y, comparison["cv_deviance_explained"].clip(lower=-1))
+    axes[0].set_xlabel("CV deviance explained (clipped at -1)")
+    err = np.vstack([comparison["cv_spearman"] - comparison["cv_spearman_low"],
+                     comparison["cv_spearman_high"] - comparison["cv_spearman"]]).clip(min=0)  # fmt: skip
+    axes[1].barh(y, comparison["cv_spearman"], xerr=np.nan_to_num(err), capsize=2)
+    axes[1].set_xlabel("CV Spearman of predicted vs observed SR")
+    axes[0].set_yticks(y, comparison["predictor"], fontsize=7)
+    axes[0].invert_yaxis()
+    return _save(fig, path)
+
+
+def plot_ranking(ranking: pd.DataFrame, path: Path) -> Path:
+    """Scenes from easiest to hardest: SR with Wilson interval, coloured by tier."""
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    colours = {"easy": "tab:green", "medium": "tab:orange", "hard": "tab:red"}
+    x = np.arange(len(ranking))
+    err = np.vstack([ranking["sr"] - ranking["sr_low"], ranking["sr_high"] - ranking["sr"]])
+    ax.bar(x, ranking["sr"], yerr=err, capsize=3, color=[colours.get(t, "tab:blue") for t in ranking["tier"]])
+    ax.set_xticks(x, ranking["scene"].astype(str))
+    ax.set_ylabel("pooled success rate")
+    ax.set_ylim(0, 1.05)
+    ax.set_title("difficulty ranking (easy → hard)")
+    return _save(fig, path)

@@ -1,0 +1,204 @@
+"""The fit report: tables (CSV + Parquet), PNG plots and one self-contained ``report.html``.
+
+:func:`build_tables` turns three declared tables into every statistic of the report (pure, seeded);
+:func:`write_report` writes them, draws the plots from them (:mod:`metrics.plots`) and renders the HTML, whose
+tables are the same DataFrames formatted with :data:`FLOAT_FORMAT` and whose images are embedded as base64, so
+the file opens anywhere on its own.
+
+Input tables:
+
+* episodes: one row per episode: ``policy``, ``scene``, ``outcome`` (``benchmark.results`` columns).
+* similarity: one row per (policy, scene): ``ss_local`` and optionally ``ss_global``, ``l1``, ``l2``, ...
+* complexity: one row per ``scene`` with the :data:`metrics.complexity.COMPLEXITY_MEASURES` columns (optional).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from metrics import plots
+from metrics.complexity import COMPLEXITY_MEASURES
+from metrics.errors import MetricsError
+from metrics.stats import (
+    binned,
+    compare_predictors,
+    correlations,
+    difficulty_ranking,
+    glm_fit,
+    spread_trend,
+    success_rates,
+)
+
+__all__ = ["FLOAT_FORMAT", "PLOTS", "SIMILARITY_PREDICTORS", "TABLES", "build_tables", "write_report"]
+
+FLOAT_FORMAT = "{:.6g}"
+"""How the HTML prints floats (6 significant digits); the CSV and Parquet files hold full precision."""
+SIMILARITY_PREDICTORS = ("ss_local", "ss_global", "l1", "l2")
+TABLES = (
+    "points", "per_scene", "correlations", "glm", "binned", "spread", "comparison", "ranking", "complexity",
+)  # fmt: skip
+"""Tables of the report, in the order the HTML shows them."""
+PLOTS = {
+    "sr_vs_ss_local_by_policy": "SR vs SS_local, coloured by policy (paper Fig. simulation a)",
+    "sr_vs_ss_local_by_scene": "SR vs SS_local, coloured by scene (Fig. simulation b)",
+    "sr_binned": "mean and std of SR in equal-width bins of SS_local (Fig. simulation c)",
+    "per_scene": "mean and std of SR and SS_local per scene (Fig. simulation d)",
+    "sr_vs_metrics": "SR vs l1, l2 and SS_global (paper Fig. metrics)",
+    "predictor_comparison": "predictors by leave-one-scene-out deviance explained and rank correlation",
+    "ranking": "difficulty ranking with Wilson intervals",
+}
+"""PNG files of the report (stem: caption)."""
+
+
+def _usable(frame: pd.DataFrame, column: str) -> bool:
+    values = frame[column].to_numpy(dtype=np.float64) if column in frame else np.array([])
+    values = values[np.isfinite(values)]
+    return len(values) > 0 and np.ptp(values) > 0
+
+
+def build_tables(
+    episodes: pd.DataFrame,
+    similarity: pd.DataFrame,
+    complexity: pd.DataFrame | None = None,
+    seed: int = 0,
+    n_boot: int = 1000,
+    bins: int = 9,
+) -> dict[str, pd.DataFrame]:
+    """Every table of the report.
+
+    Predictors are the similarity columns of :data:`SIMILARITY_PREDICTORS` and the complexity measures present
+    with some variation (a constant column explains nothing and would make the GLM singular); the joint sets are
+    ``ss_local`` plus each complexity measure, and ``ss_local`` plus ``ss_global``. The ranking orders scenes by
+    pooled SR (:func:`metrics.stats.difficulty_ranking`) and adds ``fitted_sr``: the mean fitted SR of the scene's
+    episodes under the in-sample GLM of the best predictor set by CV deviance explained (``fitted_by``).
+
+    Args:
+        episodes: Episode table (``policy``, ``scene``, ``outcome``).
+        similarity: Per (policy, scene) similarity table with at least ``ss_local``.
+        complexity: Per scene complexity table, or None.
+        seed: Seed of every bootstrap interval.
+        n_boot: Bootstrap resamples.
+        bins: Bins of the binned view.
+
+    Returns:
+        ``{name: DataFrame}`` for every name of :data:`TABLES`.
+    """
+    for col in ("policy", "scene", "ss_local"):
+        if col not in similarity:
+            raise MetricsError(f"similarity table lacks column {col!r}; it has {list(similarity.columns)}")
+    sim = similarity.drop(columns=[c for c in ("n", "successes", "sr") if c in similarity])
+    sr = success_rates(episodes)
+    points = sr.merge(sim, on=["policy", "scene"], how="inner", suffixes=("", "_sim"))
+    if points.empty:
+        raise MetricsError("no (policy, scene) of the episodes has a similarity row; compute similarity for the run")
+    cx = pd.DataFrame({"scene": sorted(points["scene"].unique())}) if complexity is None else complexity.copy()
+    cx_cols = [c for c in COMPLEXITY_MEASURES if c in cx]
+    points = points.merge(cx[["scene", *cx_cols]], on="scene", how="left")
+    outcome = [c for c in ("outcome", "success") if c in episodes]
+    ep = episodes[["policy", "scene", *outcome]].merge(
+        points.drop(columns=["n", "successes", "sr", "sr_low", "sr_high"]), on=["policy", "scene"]
+    )
+
+    sim_preds = [c for c in SIMILARITY_PREDICTORS if _usable(points, c)]
+    cx_preds = [c for c in cx_cols if _usable(points, c)]
+    corr_rows = []
+    for c in sim_preds + cx_preds:
+        corr_rows.append({"predictor": c, **correlations(points[c], points["sr"], n_boot=n_boot, seed=seed)})
+    sets: dict[str, list[str]] = {c: [c] for c in sim_preds + cx_preds}
+    if "ss_local" in sim_preds:
+        for c in cx_preds:
+            sets[f"ss_local+{c}"] = ["ss_local", c]
+        if "ss_global" in sim_preds:
+            sets["ss_local+ss_global"] = ["ss_local", "ss_global"]
+    glm = glm_fit(ep, ["ss_local"]).table() if "ss_local" in sim_preds else glm_fit(ep, []).table()
+    per_scene = (
+        points.groupby("scene")
+        .agg(
+            sr_mean=("sr", "mean"),
+            sr_std=("sr", "std"),
+            ss_local_mean=("ss_local", "mean"),
+            ss_local_std=("ss_local", "std"),
+            n_policies=("policy", "nunique"),
+        )
+        .reset_index()
+    )
+    spread = pd.DataFrame([{"predictor": "ss_local", **spread_trend(points["ss_local"], points["sr"])}])
+    comparison = compare_predictors(ep, sets, n_boot=n_boot, seed=seed)
+    ranking = difficulty_ranking(episodes[episodes["scene"].isin(points["scene"])])
+    if not comparison.empty:  # the best predictor set's fitted SR next to the pooled one
+        best = comparison.loc[0, "predictor"]
+        fitted = ep.assign(p=glm_fit(ep, sets[best], standardise=True).predict(ep)).groupby("scene")["p"].mean()
+        ranking["fitted_sr"] = ranking["scene"].map(fitted).astype(np.float64)
+        ranking["fitted_by"] = best
+    return {
+        "points": points,
+        "per_scene": per_scene,
+        "correlations": pd.DataFrame(corr_rows),
+        "glm": glm,
+        "binned": binned(points["ss_local"], points["sr"], bins=bins),
+        "spread": spread,
+        "comparison": comparison,
+        "ranking": ranking,
+        "complexity": cx,
+    }
+
+
+def _draw(tables: Mapping[str, pd.DataFrame], out: Path) -> dict[str, Path]:
+    p = tables["points"]
+    files = {
+        "sr_vs_ss_local_by_policy": plots.plot_sr_vs_ss_local(p, "policy", out / "sr_vs_ss_local_by_policy.png"),
+        "sr_vs_ss_local_by_scene": plots.plot_sr_vs_ss_local(p, "scene", out / "sr_vs_ss_local_by_scene.png"),
+        "sr_binned": plots.plot_binned(tables["binned"], out / "sr_binned.png"),
+        "per_scene": plots.plot_per_scene(tables["per_scene"], out / "per_scene.png"),
+        "sr_vs_metrics": plots.plot_sr_vs_metrics(p, out / "sr_vs_metrics.png"),
+        "predictor_comparison": plots.plot_predictor_comparison(tables["comparison"], out / "predictor_comparison.png"),
+        "ranking": plots.plot_ranking(tables["ranking"], out / "ranking.png"),
+    }
+    return files
+
+
+def _html_table(frame: pd.DataFrame, name: str) -> str:
+    return frame.to_html(index=False, float_format=FLOAT_FORMAT.format, na_rep="NaN", border=0,
+                         classes="tbl", table_id=f"table-{name}")  # fmt: skip
+
+
+def write_report(tables: Mapping[str, pd.DataFrame], out: str | Path, title: str = "scenebench fit") -> Path:
+    """Writes ``out/tables/<name>.csv|.parquet``, ``out/<plot>.png`` and ``out/report.html``; returns the HTML path.
+
+    Args:
+        tables: Output of :func:`build_tables`.
+        out: Report folder (created).
+        title: Heading of the HTML page.
+    """
+    out = Path(out)
+    (out / "tables").mkdir(parents=True, exist_ok=True)
+    for name in TABLES:
+        frame = tables[name]
+        frame.to_csv(out / "tables" / f"{name}.csv", index=False)
+        frame.to_parquet(out / "tables" / f"{name}.parquet", index=False)
+    files = _draw(tables, out)
+    parts = [
+        "<!doctype html><html><head><meta charset='utf-8'>",
+        f"<title>{html.escape(title)}</title>",
+        "<style>body{font-family:sans-serif;margin:2em;max-width:1200px}"
+        ".tbl{border-collapse:collapse;font-size:12px}.tbl td,.tbl th{padding:2px 6px;border-bottom:1px solid #ddd}"
+        "img{max-width:100%}</style></head><body>",
+        f"<h1>{html.escape(title)}</h1>",
+    ]
+    for stem, caption in PLOTS.items():
+        data = base64.b64encode(files[stem].read_bytes()).decode()
+        parts.append(f"<figure id='plot-{stem}'><img alt='{stem}' src='data:image/png;base64,{data}'>"
+                     f"<figcaption>{html.escape(caption)}</figcaption></figure>")  # fmt: skip
+    for name in TABLES:
+        parts.append(f"<h2>{name}</h2>")
+        parts.append(_html_table(tables[name], name))
+    parts.append("</body></html>")
+    path = out / "report.html"
+    path.write_text("\n".join(parts), encoding="utf-8")
+    return path

@@ -1,0 +1,62 @@
+"""The report: every plot embedded, every table written, and the HTML's numbers equal to the tables."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+import pandas as pd
+
+from metrics.report import PLOTS, TABLES, build_tables, write_report
+
+
+def synthetic_tables(seed: int = 0) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    rng = np.random.default_rng(seed)
+    scenes, policies = list("abcdef"), ["p1", "p2", "p3"]
+    sim_rows, ep_rows = [], []
+    for s_i, scene in enumerate(scenes):
+        for policy in policies:
+            ss = -0.04 * s_i + rng.normal(0, 0.01)
+            p = 1 / (1 + math.exp(-(1.0 + 12 * ss)))
+            sim_rows.append({"policy": policy, "scene": scene, "ss_local": ss, "ss_global": 0.6 - 0.03 * s_i,
+                             "l1": 100.0 + 10 * s_i + rng.normal(), "l2": 10.0 + s_i})  # fmt: skip
+            for e in range(20):
+                ep_rows.append({"policy": policy, "scene": scene, "episode": e,
+                                "outcome": "success" if rng.random() < p else "collision"})  # fmt: skip
+    cx = pd.DataFrame({"scene": scenes, "tortuosity": 1 + 0.1 * np.arange(6), "visibility_m": rng.random(6)})
+    return pd.DataFrame(ep_rows), pd.DataFrame(sim_rows), cx
+
+
+def test_report_embeds_every_plot_and_its_numbers_equal_the_tables(tmp_path) -> None:
+    episodes, sim, cx = synthetic_tables()
+    tables = build_tables(episodes, sim, cx, n_boot=50)
+    page = write_report(tables, tmp_path).read_text()
+    for stem in PLOTS:
+        assert (tmp_path / f"{stem}.png").stat().st_size > 1000
+        assert re.search(rf"id='plot-{stem}'><img alt='{stem}' src='data:image/png;base64,[A-Za-z0-9+/=]{{100}}", page)
+    for name in TABLES:
+        csv = pd.read_csv(tmp_path / "tables" / f"{name}.csv", keep_default_na=False, na_values=["NaN", ""])
+        pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "tables" / f"{name}.parquet"), tables[name])
+        block = re.search(rf'<table[^>]*id="table-{name}".*?</table>', page, re.S).group(0)
+        cells = re.findall(r"<td>(.*?)</td>", block)
+        assert len(cells) == csv.size, name
+        for text, value in zip(cells, csv.to_numpy().ravel(), strict=True):
+            if isinstance(value, float | int | np.number) and not isinstance(value, bool):
+                if math.isnan(float(value)):
+                    assert text == "NaN"
+                else:
+                    assert float(text) == float(f"{float(value):.6g}") or float(text) == value, (name, text, value)
+            else:
+                assert text == str(value), (name, text, value)
+
+
+def test_report_tables_are_reproducible_for_a_seed() -> None:
+    episodes, sim, cx = synthetic_tables()
+    a = build_tables(episodes, sim, cx, n_boot=30, seed=3)
+    b = build_tables(episodes, sim, cx, n_boot=30, seed=3)
+    for name in TABLES:
+        pd.testing.assert_frame_equal(a[name], b[name])
+    assert set(a["comparison"]["predictor"]) >= {"ss_local", "ss_global", "l1", "l2", "tortuosity",
+                                                 "ss_local+tortuosity"}  # fmt: skip
+    assert a["ranking"]["rank"].tolist() == list(range(1, 7))
