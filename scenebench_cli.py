@@ -13,6 +13,7 @@ from pathlib import Path
 
 from benchmark import analysis_cli
 from benchmark import cli as benchmark_cli
+from leaderboard import cli as leaderboard_cli
 from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli
 from scenegen.suites import build_suite
@@ -51,6 +52,7 @@ def build_parser() -> argparse.ArgumentParser:
     analysis_cli.register_fit(sub)
     scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)
+    leaderboard_cli.register(sub)
     return parser
 
 

@@ -182,13 +182,20 @@ def _optimal_length(env: NavEnv, start: tuple[float, ...], goal: tuple[float, ..
     return float(shortest_path_lengths(free, cell(*start[:2]), np.array([cell(*goal)]), res, graph)[0])
 
 
-def run_episode(task: EpisodeTask) -> dict[str, Any]:
-    """Runs one episode and returns its results row (columns of :data:`benchmark.results.COLUMNS`)."""
+def run_episode(task: EpisodeTask, policy: PolicyProcess | InProcessPolicy | None = None) -> dict[str, Any]:
+    """Runs one episode and returns its results row (columns of :data:`benchmark.results.COLUMNS`).
+
+    Args:
+        task: The episode.
+        policy: A policy handle to use instead of the worker's cached one for ``task.policy`` (e.g. the
+            leaderboard's sandboxed process); it needs ``observation``, ``reset``, ``act`` and ``restart``.
+    """
     error = ""
-    try:
-        policy = _policy(task)
-    except PolicyFailure as err:
-        policy, error = None, str(err)
+    if policy is None:
+        try:
+            policy = _policy(task)
+        except PolicyFailure as err:
+            error = str(err)
     row: dict[str, Any] = {
         "suite": task.suite_name, "scene": task.scene, "episode": task.episode, "policy": task.policy,
         "seed": task.seed, "outcome": "error", "time_s": 0.0, "path_length_m": 0.0, "optimal_length_m": math.nan,

@@ -1,0 +1,142 @@
+"""``scenebench leaderboard ...``: submit, list, show, export, token add, serve (thin layers over the package).
+
+Every subcommand takes ``--db PATH`` (default :func:`leaderboard.storage.default_db_path`). A refused
+submission raises :class:`~leaderboard.errors.SubmissionError`, which the entry point prints as one line on
+stderr with exit code 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from pathlib import Path
+
+from leaderboard.protocol import PROTOCOLS, load_secret
+from leaderboard.storage import Store, default_db_path, to_json
+from leaderboard.submission import read_submission
+from leaderboard.worker import evaluate_in_process
+
+__all__ = ["register", "submit"]
+
+
+def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: bool = True) -> dict:
+    """Validates and stores a submission; with ``evaluate``, evaluates it now. Returns the stored submission.
+
+    Raises:
+        SubmissionError: the submission is refused (the reason is in the message).
+    """
+    from leaderboard.protocol import get_protocol
+
+    get_protocol(protocol)
+    store = Store(db)
+    with tempfile.TemporaryDirectory(prefix="scenebench-submit-") as scratch:
+        data, manifest = read_submission(path, Path(scratch))
+    sid = store.add_submission(manifest, data, protocol)
+    if evaluate:
+        with store.connect(write=True) as conn:
+            claimed = conn.execute("UPDATE submissions SET status = 'running' WHERE id = ? AND status = 'queued'",
+                                   (sid,)).rowcount  # fmt: skip
+        if claimed:
+            evaluate_in_process(store, sid, load_secret())
+    return store.submission(sid)
+
+
+def _store(args: argparse.Namespace) -> Store:
+    return Store(args.db)
+
+
+def _cmd_submit(args: argparse.Namespace) -> int:
+    s = submit(Path(args.db), Path(args.path), args.protocol, evaluate=not args.queue)
+    ev = s["evaluation"]
+    line = f"submission {s['id']} {s['name']}: {s['status']}"
+    if ev:
+        line += f" (SR {ev['sr']:.3f}, SPL {ev['spl']:.3f}, transferability {ev['transferability']:.3f})"
+    elif s["reason"]:
+        line += f": {s['reason']}"
+    print(line)
+    return 0 if s["status"] in ("done", "queued") else 1
+
+
+def _cmd_list(args: argparse.Namespace) -> int:
+    store = _store(args)
+    rows = store.leaderboard(args.protocol)
+    print(f"{'rank':>4}  {'id':>4}  {'protocol':<20} {'SR':>6} {'SPL':>6} {'BARN':>6} {'transf':>6}  name")
+    for r in rows:
+        print(f"{r['rank']:>4}  {r['id']:>4}  {r['protocol']:<20} {r['sr']:6.3f} {r['spl']:6.3f} {r['barn']:6.3f}"
+              f" {r['transferability']:6.3f}  {r['name']}")  # fmt: skip
+    pending = [s for s in store.submissions() if s["status"] != "done"]
+    for s in pending:
+        print(f"   -  {s['id']:>4}  {s['protocol']:<20} {s['status']:>6}  {s['name']}  {s['reason'][:80]}")
+    return 0
+
+
+def _cmd_show(args: argparse.Namespace) -> int:
+    print(to_json(_store(args).submission(args.id)))
+    return 0
+
+
+def _cmd_export(args: argparse.Namespace) -> int:
+    store = _store(args)
+    text = store.export_json() if args.format == "json" else store.export_csv(args.table)
+    if args.out:
+        Path(args.out).write_text(text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def _cmd_token_add(args: argparse.Namespace) -> int:
+    token = _store(args).add_token(args.name)
+    print(token)
+    print(f"token for {args.name!r} created; it is shown only once (the database keeps its SHA-256)", file=sys.stderr)
+    return 0
+
+
+def _cmd_serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from leaderboard.web import create_app
+
+    app = create_app(args.db, load_secret(args.secret_file), default_protocol=args.protocol)
+    uvicorn.run(app, host=args.host, port=args.port, log_level="info")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Adds ``leaderboard`` and its subcommands to the ``scenebench`` parser."""
+    lb = sub.add_parser("leaderboard", help="submit policies, evaluate them in a sandbox, serve the leaderboard")
+    cmds = lb.add_subparsers(dest="leaderboard_cmd", required=True)
+
+    def add(name: str, help_: str) -> argparse.ArgumentParser:
+        p = cmds.add_parser(name, help=help_)
+        p.add_argument("--db", default=str(default_db_path()), help=f"SQLite file (default: {default_db_path()})")
+        return p
+
+    p = add("submit", "validate, store and evaluate a submission folder or .tar.gz")
+    p.add_argument("path")
+    p.add_argument("--protocol", default="leaderboard-v1", choices=list(PROTOCOLS))
+    p.add_argument("--queue", action="store_true", help="only queue it (a running server evaluates it)")
+    p.set_defaults(func=_cmd_submit)
+    p = add("list", "the ranked leaderboard and pending submissions")
+    p.add_argument("--protocol", default=None)
+    p.set_defaults(func=_cmd_list)
+    p = add("show", "one submission with its results, as JSON")
+    p.add_argument("id", type=int)
+    p.set_defaults(func=_cmd_show)
+    p = add("export", "export the leaderboard (CSV) or everything (JSON)")
+    p.add_argument("--format", choices=("csv", "json"), default="csv")
+    p.add_argument("--table", choices=("leaderboard", "episodes"), default="leaderboard", help="CSV table")
+    p.add_argument("--out", default=None, help="file (default: stdout)")
+    p.set_defaults(func=_cmd_export)
+    token = cmds.add_parser("token", help="submitter tokens").add_subparsers(dest="token_cmd", required=True)
+    p = token.add_parser("add", help="create a submitter token (printed once)")
+    p.add_argument("name")
+    p.add_argument("--db", default=str(default_db_path()), help=f"SQLite file (default: {default_db_path()})")
+    p.set_defaults(func=_cmd_token_add)
+    p = add("serve", "run the web leaderboard and its evaluation worker")
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--protocol", default="leaderboard-v1", choices=list(PROTOCOLS), help="default upload protocol")
+    p.add_argument("--secret-file", default=None, help="operator secret of the test split (else the env vars)")
+    p.set_defaults(func=_cmd_serve)

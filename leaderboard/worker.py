@@ -1,0 +1,172 @@
+"""Background evaluation of queued submissions: queued -> running -> done | failed.
+
+:class:`Worker` is a thread (started by the web app or ``scenebench leaderboard submit``) that claims the oldest
+queued submission atomically and evaluates it in a separate, long-lived ``spawn``ed evaluator process
+(:class:`Evaluator`, running :func:`leaderboard.scoring.evaluate_submission`): the simulator and the sandbox's
+parent live there, so nothing a
+submission does (or a crash of PyBullet) can take the server down. An evaluator that passes the protocol's
+``max_wall_s`` (+30 s) is killed and the submission ends ``failed``; one that dies leaves ``failed`` with its exit
+code. Submissions left ``running`` by a server that was killed are queued again at start.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import threading
+from collections.abc import Callable
+from typing import Any
+
+from leaderboard.protocol import get_protocol
+from leaderboard.sandbox import SandboxLimits
+from leaderboard.storage import Store
+
+__all__ = ["Evaluator", "Worker", "evaluate_in_process", "run_queue"]
+
+
+def _evaluator(conn: Any, db_path: str, secret: bytes | None, limits: SandboxLimits | None) -> None:
+    """Evaluator process: evaluates each submission id it receives, answers with the final status."""
+    import os
+
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    from leaderboard.scoring import evaluate_submission
+
+    store = Store(db_path)
+    while True:
+        try:
+            sid = conn.recv()
+        except EOFError:
+            return
+        result = evaluate_submission(store, sid, secret, limits)
+        conn.send("failed" if "failed" in result else "done")
+
+
+class Evaluator:
+    """A long-lived evaluator process (warm imports and scene caches), replaced when it dies or overruns.
+
+    Args:
+        store: The database.
+        secret: Operator secret for test-split protocols.
+        limits: Sandbox limits.
+    """
+
+    def __init__(self, store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None) -> None:
+        self.store, self.secret, self.limits = store, secret, limits
+        self._proc: multiprocessing.process.BaseProcess | None = None
+        self._conn: Any = None
+
+    def _start(self) -> None:
+        ctx = multiprocessing.get_context("spawn")
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=_evaluator, args=(child, str(self.store.path), self.secret, self.limits))
+        self._proc.start()
+        child.close()
+
+    def close(self) -> None:
+        """Stops the evaluator process."""
+        if self._proc is not None:
+            self._conn.close()
+            self._proc.join(5)
+            if self._proc.is_alive():
+                self._proc.kill()
+                self._proc.join(5)
+        self._proc = self._conn = None
+
+    def evaluate(self, submission_id: int) -> str:
+        """Evaluates one claimed submission; returns its final status (``done`` or ``failed``)."""
+        try:
+            wall = get_protocol(self.store.archive(submission_id)[2]).max_wall_s + 30
+        except Exception as err:  # a protocol removed since the upload
+            self.store.fail(submission_id, f"{type(err).__name__}: {err}")
+            return "failed"
+        if self._proc is None or not self._proc.is_alive():
+            self._start()
+        assert self._proc is not None
+        try:
+            self._conn.send(submission_id)
+            answered = self._conn.poll(wall)
+            if answered:
+                self._conn.recv()
+        except (EOFError, OSError):
+            answered = False
+        if not answered:
+            alive = self._proc.is_alive()
+            code = self._proc.exitcode
+            self.close()
+            if self.store.submission(submission_id)["status"] == "running":
+                why = f"exceeded {wall:.0f} s of wall-clock time (killed)" if alive else f"died (exit code {code})"
+                self.store.fail(submission_id, f"the evaluator process {why}")
+        return str(self.store.submission(submission_id)["status"])
+
+
+def evaluate_in_process(store: Store, submission_id: int, secret: bytes | None = None,
+                        limits: SandboxLimits | None = None) -> str:  # fmt: skip
+    """Evaluates one claimed submission in a fresh evaluator process; returns its final status."""
+    evaluator = Evaluator(store, secret, limits)
+    try:
+        return evaluator.evaluate(submission_id)
+    finally:
+        evaluator.close()
+
+
+def run_queue(store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None) -> int:
+    """Evaluates queued submissions until none is left; returns how many were evaluated."""
+    count = 0
+    evaluator = Evaluator(store, secret, limits)
+    try:
+        while (sid := store.claim_next()) is not None:
+            evaluator.evaluate(sid)
+            count += 1
+    finally:
+        evaluator.close()
+    return count
+
+
+class Worker(threading.Thread):
+    """A daemon thread evaluating the queue of ``store`` one submission at a time.
+
+    Args:
+        store: The database.
+        secret: Operator secret for test-split protocols.
+        limits: Sandbox limits.
+        poll_s: Seconds between looks at an empty queue (a new upload calls :meth:`wake`).
+        on_done: Called with each finished submission id (tests use it).
+    """
+
+    def __init__(self, store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None,
+                 poll_s: float = 2.0, on_done: Callable[[int], None] | None = None) -> None:  # fmt: skip
+        super().__init__(name="leaderboard-worker", daemon=True)
+        self.store, self.secret, self.limits, self.poll_s, self.on_done = store, secret, limits, poll_s, on_done
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+
+    def wake(self) -> None:
+        """Looks at the queue now."""
+        self._wake.set()
+
+    def stop(self) -> None:
+        """Stops after the current evaluation."""
+        self._stop.set()
+        self._wake.set()
+
+    def run(self) -> None:
+        self.store.requeue_running()
+        evaluator = Evaluator(self.store, self.secret, self.limits)
+        try:
+            self._loop(evaluator)
+        finally:
+            evaluator.close()
+
+    def _loop(self, evaluator: Evaluator) -> None:
+        while not self._stop.is_set():
+            sid = self.store.claim_next()
+            if sid is None:
+                self._wake.wait(self.poll_s)
+                self._wake.clear()
+                continue
+            try:
+                evaluator.evaluate(sid)
+            except Exception as err:  # the worker must outlive any single evaluation
+                self.store.fail(sid, f"worker error: {type(err).__name__}: {err}")
+            if self.on_done is not None:
+                self.on_done(sid)

@@ -1,0 +1,154 @@
+"""The running leaderboard: uvicorn on a free port with its worker, driven over HTTP and by headless Chromium.
+
+Real evaluations (PyBullet + the sandbox) on the small ``leaderboard-smoke``/``leaderboard-test`` protocols.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import os
+import shutil
+import socket
+import threading
+import time
+
+import httpx
+import pytest
+import uvicorn
+
+from leaderboard.storage import Store
+from leaderboard.web import create_app
+
+from .helpers import archive, hostile_agent, manifest, submission
+
+CHROMIUM = shutil.which("chromium")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    db = tmp_path_factory.mktemp("lb") / "leaderboard.sqlite"
+    token = Store(db).add_token("tester")
+    app = create_app(db, default_protocol="leaderboard-smoke", poll_s=0.5)
+    port = _free_port()
+    srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
+    thread = threading.Thread(target=srv.run, daemon=True)
+    thread.start()
+    url = f"http://127.0.0.1:{port}"
+    for _ in range(100):
+        try:
+            httpx.get(url + "/api/leaderboard", timeout=1)
+            break
+        except httpx.HTTPError:
+            time.sleep(0.1)
+    yield {"url": url, "token": token, "db": str(db)}
+    srv.should_exit = True
+    thread.join(10)
+
+
+def _post(server, data: bytes, token: str | None, protocol: str = "leaderboard-smoke") -> httpx.Response:
+    headers = {"Authorization": f"Bearer {token}"} if token else {}
+    return httpx.post(server["url"] + "/api/submissions", files={"file": ("s.tar.gz", data)},
+                      data={"protocol": protocol}, headers=headers, timeout=30)  # fmt: skip
+
+
+def _wait(server, ids: list[int], limit: float = 240.0) -> dict[int, dict]:
+    deadline, out = time.monotonic() + limit, {}
+    while time.monotonic() < deadline:
+        out = {i: httpx.get(f"{server['url']}/api/submissions/{i}", timeout=10).json() for i in ids}
+        if all(s["status"] in ("done", "failed") for s in out.values()):
+            return out
+        time.sleep(0.5)
+    raise AssertionError(f"not finished in {limit} s: {[(i, s['status']) for i, s in out.items()]}")
+
+
+def test_upload_without_or_with_a_wrong_token_is_401(server):
+    assert _post(server, submission("anon"), None).status_code == 401
+    assert _post(server, submission("anon"), "not-a-token").status_code == 401
+
+
+def test_ten_parallel_submissions_are_all_stored_and_evaluated(server):
+    with concurrent.futures.ThreadPoolExecutor(10) as pool:
+        responses = list(pool.map(lambda i: _post(server, submission(f"par-{i}"), server["token"]), range(10)))
+    assert [r.status_code for r in responses] == [201] * 10
+    ids = [r.json()["id"] for r in responses]
+    assert len(set(ids)) == 10
+    done = _wait(server, ids)
+    assert {s["status"] for s in done.values()} == {"done"}, {i: s["reason"] for i, s in done.items()}
+    board = httpx.get(server["url"] + "/api/leaderboard", timeout=10).json()
+    assert set(ids) <= {r["id"] for r in board}
+
+
+def _sandbox_processes() -> list[int]:
+    out = []
+    for entry in os.listdir("/proc"):
+        try:
+            with open(f"/proc/{entry}/status") as fh:
+                uid = int(next(x for x in fh if x.startswith("Uid:")).split()[1])
+            if uid >= 200_000:
+                out.append(int(entry))
+        except (OSError, StopIteration, ValueError):
+            continue
+    return out
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="the database and NPROC checks rely on the uid switch (root only)")
+def test_hostile_submissions_end_failed_with_their_reason(server):
+    bad = archive({"submission.toml": manifest("escape"), "agent.py": "", "../escape.py": "x"})
+    r = _post(server, bad, server["token"])
+    assert r.status_code == 400 and "'..'" in r.json()["detail"]
+    expected = {
+        "socket": "Network is unreachable",
+        "fork": "Resource temporarily unavailable",
+        "memory": "MemoryError",
+        "sleep": "did not answer act within",
+        "readdb": "PermissionError",
+    }
+    ids = {}
+    for kind in expected:
+        r = _post(server, submission(f"hostile-{kind}", hostile_agent(kind, server["db"])), server["token"])
+        assert r.status_code == 201, r.text
+        ids[kind] = r.json()["id"]
+    done = _wait(server, list(ids.values()))
+    for kind, sid in ids.items():
+        assert done[sid]["status"] == "failed", (kind, done[sid])
+        assert expected[kind] in done[sid]["reason"], (kind, done[sid]["reason"])
+    assert httpx.get(server["url"] + "/api/leaderboard", timeout=10).status_code == 200
+    time.sleep(0.5)
+    assert _sandbox_processes() == []
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed")
+def test_browser_upload_waits_for_done_and_sees_it_ranked(server, tmp_path):
+    from playwright.sync_api import expect, sync_playwright
+
+    path = tmp_path / "browser.tar.gz"
+    path.write_bytes(submission("browser-entry"))
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(
+            executable_path=CHROMIUM,
+            args=["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
+        )
+        try:
+            page = browser.new_page()
+            page.goto(server["url"] + "/submit")
+            page.set_input_files("#file", str(path))
+            page.fill("#token", server["token"])
+            page.select_option("#protocol", "leaderboard-test")
+            page.click("#upload")
+            page.wait_for_url("**/submissions/*")
+            expect(page.locator("#status")).to_have_text("done", timeout=180_000)
+            assert page.locator("#scenes tbody tr").count() == 2
+            assert page.locator("#sr-vs-ss circle").count() == 2
+            page.goto(server["url"] + "/?protocol=leaderboard-test")
+            row = page.locator("#leaderboard tbody tr", has_text="browser-entry")
+            assert row.count() == 1 and row.locator("td").first.text_content().strip() == "1"
+            page.locator("#leaderboard th", has_text="SR").first.click()  # sorting keeps the row
+            assert page.locator("#leaderboard tbody tr", has_text="browser-entry").count() == 1
+        finally:
+            browser.close()
