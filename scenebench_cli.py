@@ -16,23 +16,15 @@ from benchmark import cli as benchmark_cli
 from leaderboard import cli as leaderboard_cli
 from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli
-from scenegen.suites import build_suite
 
-__all__ = ["build_parser", "main", "run_demo"]
-
-DEFAULT_SUITE = "paper12-v0"
-
-
-def run_demo(out: Path, suite: str = DEFAULT_SUITE) -> Path:
-    """The main job on its defaults: builds the default suite under ``out/suites`` and prints its summary."""
-    folder = build_suite(suite, out / "suites")
-    scenegen_cli.print_suite_summary(str(folder))
-    return folder
+__all__ = ["build_parser", "main"]
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
-    folder = run_demo(Path(args.out), args.suite)
-    print(f"\nscenes, maps, URDFs and episodes of {args.suite} are in {folder}")
+    from scenebench_demo import DemoSettings, run_demo
+
+    settings = DemoSettings.quick() if args.quick else DemoSettings()
+    run_demo(Path(args.out), settings, Path(args.db) if args.db else None)
     return 0
 
 
@@ -44,7 +36,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     demo = sub.add_parser("demo", help="run the main job on its embedded defaults")
     demo.add_argument("--out", default="runs/demo", help="output folder (default: runs/demo)")
-    demo.add_argument("--suite", default=DEFAULT_SUITE, help=f"suite to build (default: {DEFAULT_SUITE})")
+    demo.add_argument("--quick", action="store_true", help="fewer episodes and maps: the same pipeline in ~3 minutes")
+    demo.add_argument("--db", default=None, help="leaderboard database (default: the user's embedded one)")
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
     similarity = scenegen_cli.register_similarity(sub)

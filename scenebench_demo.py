@@ -1,0 +1,155 @@
+"""``scenebench demo``: the whole pipeline on its embedded defaults, on this machine, with nothing of the user's.
+
+1. the shipped ``paper12-v0`` suite (rebuilt from seeds if it is missing);
+2. the shipped local-map agent, APF and DWA on all 12 scenes (``episodes`` fixed episodes each, 2 workers,
+   every episode logged to MCAP);
+3. SS_global and SS_local of every (policy, scene) against the training scene ``a`` (the agent's visit map
+   weights its SS_local, Eq. 13);
+4. success rate fitted against SS_global, SS_local, l1, l2 and the complexity measures, scenes ranked by
+   difficulty, and the report (plots, tables, ``report.html``);
+5. the agent submitted to the embedded leaderboard database and evaluated in the sandbox;
+6. a short ranking table and where every output is.
+
+``--quick`` runs the same pipeline with fewer episodes, fewer local maps per scene and the smoke protocol.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from benchmark.analysis import fit_runs, similarity_for_run
+from benchmark.results import format_summary, read_journal, summarize, to_frame
+from benchmark.runner import RunConfig, run
+from metrics.similarity import CoarseSearch
+from scenegen.errors import ScenegenError
+from scenegen.suites import DATA_DIR, build_suite, load_suite
+
+__all__ = ["DemoSettings", "find_agent", "run_demo"]
+
+SUITE = "paper12-v0"
+TRAIN_SCENE = "a"
+
+
+@dataclass(frozen=True)
+class DemoSettings:
+    """What the demo does; ``quick()`` is the 3-minute variant.
+
+    Attributes:
+        episodes: Fixed episodes per scene and policy.
+        workers: Parallel episodes.
+        max_maps: Local maps sampled per (policy, scene) for SS_local.
+        coarse: Use the approximate angle search for SS_local (documented error <= 0.001 on SS).
+        protocol: Leaderboard protocol the agent is evaluated under.
+    """
+
+    episodes: int = 10
+    workers: int = 2
+    max_maps: int = 40
+    coarse: bool = True
+    protocol: str = "leaderboard-v1-dev"
+
+    @classmethod
+    def quick(cls) -> DemoSettings:
+        return cls(episodes=2, workers=2, max_maps=10, coarse=True, protocol="leaderboard-smoke")
+
+
+def find_agent() -> Path:
+    """The shipped agent folder under ``data/agents`` (the first, by name)."""
+    agents = sorted(p for p in (DATA_DIR / "agents").glob("*") if (p / "config.json").exists())
+    if not agents:
+        raise ScenegenError(f"no shipped agent under {DATA_DIR / 'agents'}; train one with `scenebench train dqn`")
+    return agents[0]
+
+
+def _agent_policy(agent: Path) -> str:
+    kind = json.loads((agent / "config.json").read_text()).get("algorithm", "dqn")
+    return f"{kind}:{agent}"
+
+
+def _submission(agent: Path, folder: Path) -> Path:
+    """A leaderboard submission wrapping the shipped agent: its files plus a two-line factory."""
+    if folder.exists():
+        shutil.rmtree(folder)
+    shutil.copytree(agent, folder / "agent", ignore=shutil.ignore_patterns("checkpoints", "*.csv", "runs"))
+    kind = _agent_policy(agent).split(":", 1)[0]
+    (folder / "demo_agent.py").write_text(
+        '"""The shipped scenebench agent as a leaderboard submission."""\n\n'
+        "from pathlib import Path\n\n"
+        f"from benchmark.agents.policy import load_{kind}_policy\n\n\n"
+        "def make_policy():\n"
+        f'    return load_{kind}_policy(Path(__file__).resolve().parent / "agent")\n'
+    )
+    (folder / "submission.toml").write_text(
+        f'name = "scenebench-demo-{agent.name}"\nauthors = ["scenebench"]\ncontact = "demo@scenebench.invalid"\n'
+        'policy = "demo_agent:make_policy"\nobservation = "local_map"\n'
+    )
+    return folder
+
+
+def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = None) -> dict[str, Path]:
+    """Runs the whole pipeline into ``out``; returns the paths of its outputs."""
+    settings = settings or DemoSettings()
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    try:
+        suite = load_suite(SUITE)
+    except ScenegenError:
+        suite = load_suite(build_suite(SUITE, out / "suites"))
+    agent = find_agent()
+    policies = {"agent": _agent_policy(agent), "apf": "apf", "dwa": "dwa"}
+    runs: dict[str, Path] = {}
+    for label, policy in policies.items():
+        print(f"[demo] running {label} ({policy}) on {suite.name}: 12 scenes x {settings.episodes} episodes")
+        cfg = RunConfig(
+            suite=str(suite.path),
+            policy=policy,
+            out=out / "runs" / label,
+            episodes=settings.episodes,
+            workers=settings.workers,
+            resume=(out / "runs" / label / "manifest.json").exists(),
+        )
+        runs[label] = run(cfg)
+    coarse = CoarseSearch() if settings.coarse else None
+    for label, path in runs.items():
+        print(f"[demo] SS_global and SS_local of {label} against {SUITE}/{TRAIN_SCENE}")
+        similarity_for_run(
+            path,
+            f"{SUITE}/{TRAIN_SCENE}",
+            agent if label == "agent" else None,
+            coarse=coarse,
+            max_maps=settings.max_maps,
+            progress=False,
+        )
+    print("[demo] fitting success rate against similarity and complexity, ranking scenes, writing the report")
+    report = fit_runs(list(runs.values()), out=out / "report")
+    print(f"[demo] submitting the agent to the leaderboard ({settings.protocol})")
+    from leaderboard.cli import submit
+    from leaderboard.storage import default_db_path
+
+    db = db or default_db_path()
+    submitted = submit(db, _submission(agent, out / "submission"), settings.protocol)
+    table = summarize(pd.concat([to_frame(read_journal(p)) for p in runs.values()], ignore_index=True))
+    pooled = table.groupby("policy")[["sr", "spl", "barn", "collision"]].mean().sort_values("sr", ascending=False)
+    print("\nper-policy means over the 12 scenes:")
+    print(pooled.round(3).to_string())
+    ranking = pd.read_csv(report / "tables" / "ranking.csv") if (report / "tables" / "ranking.csv").exists() else None
+    if ranking is not None:
+        print("\nscenes by difficulty:")
+        print(ranking[["rank", "scene", "sr", "sr_low", "sr_high", "tier"]].round(3).to_string(index=False))
+    print(f"\nleaderboard: submission {submitted['id']} {submitted['status']} in {db}")
+    print(f"\ndemo finished in {time.perf_counter() - started:.0f} s; outputs:")
+    outputs = {**{f"run:{k}": v for k, v in runs.items()}, "report": report / "report.html", "leaderboard_db": db}
+    for name, path in outputs.items():
+        print(f"  {name:16s} {path}")
+    return outputs
+
+
+def print_table(run_dir: Path) -> None:
+    """Per-scene summary of one run (used by the CLI after each run)."""
+    print(format_summary(summarize(to_frame(read_journal(run_dir)))))
