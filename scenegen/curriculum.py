@@ -49,6 +49,7 @@ __all__ = [
     "COMPLEXITY_MEASURES",
     "CURRICULUM_FORMAT",
     "CoverResult",
+    "CurriculumSchedule",
     "PoolScene",
     "SimilarityCache",
     "build_curriculum",
@@ -417,3 +418,50 @@ def generate_to_similarity(
             f" (closest values {[round(v, 3) for v in near]}); widen the band, raise --budget or try another family"
         )
     return accepted, report
+
+
+class CurriculumSchedule:
+    """Which stage of a curriculum a trainer is in: advance when the success rate over the last ``window``
+    episodes reaches ``threshold`` (then the window starts afresh in the next stage).
+
+    Args:
+        curriculum: A ``curriculum.json`` object (see :func:`load_curriculum`).
+        window: Episodes the success rate is measured over.
+        threshold: Success rate in [0, 1] that advances a stage.
+    """
+
+    def __init__(self, curriculum: Mapping[str, Any], window: int = 50, threshold: float = 0.8) -> None:
+        if window < 1 or not 0.0 <= threshold <= 1.0:
+            raise ScenegenError(f"curriculum window {window} must be >= 1 and threshold {threshold} in [0, 1]")
+        self.stages = [list(stage["scenes"]) for stage in curriculum["stages"]]
+        self.window = window
+        self.threshold = threshold
+        self.stage = 0
+        self._outcomes: list[bool] = []
+        self.advanced_at: list[int] = []
+        self.episodes = 0
+
+    @property
+    def scenes(self) -> list[dict[str, Any]]:
+        """Scene entries (id, suite, path, ...) of the current stage."""
+        return self.stages[self.stage]
+
+    @property
+    def finished(self) -> bool:
+        """True once the last stage's threshold was met."""
+        return self.stage == len(self.stages) - 1 and self._met()
+
+    def _met(self) -> bool:
+        recent = self._outcomes[-self.window :]
+        return len(recent) == self.window and sum(recent) / self.window >= self.threshold
+
+    def record(self, success: bool) -> bool:
+        """Records one training episode's outcome; returns True when this episode advanced the stage."""
+        self.episodes += 1
+        self._outcomes.append(bool(success))
+        if self._met() and self.stage < len(self.stages) - 1:
+            self.stage += 1
+            self._outcomes.clear()
+            self.advanced_at.append(self.episodes)
+            return True
+        return False

@@ -198,3 +198,19 @@ def test_bad_curriculum_input_is_refused(tmp_path: Path, cache: SimilarityCache)
     with pytest.raises(ScenegenError, match="scenebench-curriculum"):
         load_curriculum(tmp_path / "bad.json")
     assert (DATA_DIR / "suites" / "paper12-v0").exists()
+
+
+def test_schedule_advances_a_stage_when_the_windowed_success_rate_meets_the_threshold() -> None:
+    from scenegen.curriculum import CurriculumSchedule
+
+    curriculum = {"stages": [{"scenes": [{"id": "x"}]}, {"scenes": [{"id": "y"}]}, {"scenes": [{"id": "z"}]}]}
+    schedule = CurriculumSchedule(curriculum, window=4, threshold=0.75)
+    outcomes = [True, False, True, False, True, True, True]  # last 4: F T T T -> 0.75 at episode 7
+    advanced = [schedule.record(o) for o in outcomes]
+    assert advanced == [False] * 6 + [True] and schedule.stage == 1 and schedule.scenes == [{"id": "y"}]
+    for _ in range(3):
+        assert not schedule.record(True)  # a fresh window: 3 episodes are not enough
+    assert schedule.record(True) and schedule.stage == 2
+    for _ in range(4):
+        schedule.record(True)
+    assert schedule.finished and schedule.stage == 2 and schedule.advanced_at == [7, 11]
