@@ -205,7 +205,7 @@ def test_schedule_advances_a_stage_when_the_windowed_success_rate_meets_the_thre
 
     curriculum = {"stages": [{"scenes": [{"id": "x"}]}, {"scenes": [{"id": "y"}]}, {"scenes": [{"id": "z"}]}]}
     schedule = CurriculumSchedule(curriculum, window=4, threshold=0.75)
-    outcomes = [True, False, True, False, True, True, True]  # last 4: F T T T -> 0.75 at episode 7
+    outcomes = [True, False, False, False, True, True, True]  # last 4: F T T T -> 0.75 at episode 7
     advanced = [schedule.record(o) for o in outcomes]
     assert advanced == [False] * 6 + [True] and schedule.stage == 1 and schedule.scenes == [{"id": "y"}]
     for _ in range(3):
