@@ -5,5 +5,7 @@ Importing the package registers the Gymnasium id ``scenebench/Nav-v0`` (see :mod
 
 import gymnasium
 
+from benchmark import _quiet_pybullet  # noqa: F401  - before any pybullet import: silences its banner
+
 if "scenebench/Nav-v0" not in gymnasium.registry:
     gymnasium.register(id="scenebench/Nav-v0", entry_point="benchmark.env:NavEnv")
