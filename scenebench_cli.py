@@ -13,6 +13,7 @@ from pathlib import Path
 
 from benchmark import analysis_cli
 from benchmark import cli as benchmark_cli
+from benchmark.agents import cli as agents_cli
 from leaderboard import cli as leaderboard_cli
 from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli
@@ -46,6 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
     scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)
     leaderboard_cli.register(sub)
+    agents_cli.register(sub)
     return parser
 
 

@@ -1,0 +1,91 @@
+"""``scenebench train dqn|td3``: a thin layer over :func:`benchmark.agents.dqn.train_dqn` / ``td3.train_td3``.
+
+    scenebench train dqn --suite paper12-v0 --scene a --steps 300000 --seed 0 --out data/agents/dqn-a
+    scenebench train dqn ... --out data/agents/dqn-a --resume      # continue from checkpoints/latest.pt
+
+Every hyperparameter of :class:`DQNConfig` / :class:`TD3Config` is also an option (``--learning-rate 1e-4``,
+``--max-steps 500``, ...); unset options keep the Table I defaults. Also runnable as
+``python -m benchmark.agents.cli train dqn ...``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+import time
+import typing
+from collections.abc import Sequence
+from pathlib import Path
+
+from benchmark.agents.config import DQNConfig, TD3Config
+
+__all__ = ["main", "register"]
+
+_SPECIAL = {"total_steps": "--steps", "episodes": "--episodes"}
+
+
+def _bool(text: str) -> bool:
+    if text.lower() in ("1", "true", "yes"):
+        return True
+    if text.lower() in ("0", "false", "no"):
+        return False
+    raise argparse.ArgumentTypeError(f"{text!r} is not a boolean; use true or false")
+
+
+def _add_config_options(parser: argparse.ArgumentParser, cls: type) -> None:
+    hints = typing.get_type_hints(cls)
+    for field in dataclasses.fields(cls):
+        flag = _SPECIAL.get(field.name, "--" + field.name.replace("_", "-"))
+        hint = hints[field.name]
+        kind = {int: int, float: float, str: str, bool: _bool, str | None: str}.get(hint, int)  # int | None -> int
+        parser.add_argument(flag, dest=field.name, type=kind, default=None, help=f"default: {field.default!r}")
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    cls = DQNConfig if args.algorithm == "dqn" else TD3Config
+    values = {f.name: getattr(args, f.name) for f in dataclasses.fields(cls) if getattr(args, f.name) is not None}
+    config = cls(**values)
+    start = time.perf_counter()
+    if args.algorithm == "dqn":
+        from benchmark.agents.dqn import train_dqn
+
+        out = train_dqn(config, Path(args.out), resume=args.resume, progress=not args.no_progress)
+    else:
+        from benchmark.agents.td3 import train_td3
+
+        out = train_td3(config, Path(args.out), resume=args.resume, progress=not args.no_progress)
+    print(f"agent written to {out} in {time.perf_counter() - start:.0f} s; evaluate with "
+          f"`scenebench run --policy {args.algorithm}:{out} --out RUN`")  # fmt: skip
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Adds ``train dqn`` and ``train td3``."""
+    train = sub.add_parser("train", help="train a DRL agent (DQN or TD3, paper Sec. IV)")
+    algos = train.add_subparsers(dest="algorithm", required=True)
+    for name, cls in (("dqn", DQNConfig), ("td3", TD3Config)):
+        p = algos.add_parser(name, help=f"train the local-map {name.upper()} agent (Table I defaults)")
+        p.add_argument("--out", required=True, help="agent folder to write")
+        p.add_argument("--resume", action="store_true", help="continue from OUT/checkpoints/latest.pt")
+        p.add_argument("--no-progress", action="store_true", help="no progress bar")
+        _add_config_options(p, cls)
+        p.set_defaults(func=_cmd_train)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Standalone entry point (``python -m benchmark.agents.cli``)."""
+    from metrics.errors import ScenebenchError
+
+    parser = argparse.ArgumentParser(prog="scenebench")
+    register(parser.add_subparsers(dest="command", required=True))
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except ScenebenchError as err:
+        print(f"scenebench: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,177 @@
+"""Hyperparameters of the DQN and TD3 agents: one frozen dataclass each, Table I of the paper as defaults.
+
+Where Table I is silent (learning starts, update frequencies, target updates, step budgets) the defaults are
+CleanRL's (``dqn.py``, ``td3_continuous_action.py``), written down per field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, fields
+from typing import Any
+
+from benchmark.errors import BenchmarkError
+
+__all__ = ["AgentConfigError", "DQNConfig", "TD3Config", "config_from_dict", "config_to_dict"]
+
+
+class AgentConfigError(BenchmarkError):
+    """An agent configuration or agent folder that cannot be used."""
+
+
+@dataclass(frozen=True)
+class DQNConfig:
+    """Local-map DQN (Sec. IV, Table I)."""
+
+    suite: str = "paper12-v0"
+    """Suite name or folder of the training scene."""
+    scene: str = "a"
+    """Training scene id (the paper trains in scene a)."""
+    observation: str = "local_map"
+    """Observation name (``local_map``; Sec. VI comparison/ablation inputs: ``dense``, ``sparse``, ``minpool``,
+    ``ipaprec``, ``local_map_o_vg``, ...)."""
+    curriculum: str | None = None
+    """Path of a ``curriculum.json`` (scenegen.curriculum): train on its stages in order instead of ``scene``."""
+    curriculum_window: int = 50
+    """Training episodes the curriculum's success rate is measured over."""
+    curriculum_threshold: float = 0.8
+    """Success rate over the window that advances the curriculum to its next stage."""
+    seed: int = 0
+    """Seeds the network initialisation, exploration, minibatch sampling and the random training episodes."""
+    total_steps: int = 500_000
+    """Env steps of training (ignored when ``episodes`` is set)."""
+    episodes: int | None = None
+    """Number of training episodes instead of a step budget (Table I: 4500)."""
+    max_steps: int = 10_000
+    """Step limit T_max of one training episode (Sec. IV-A: 10,000)."""
+    reward_step: float = 0.0
+    """r_step of Eq. 8 during training (Sec. IV-A, DQN: 0)."""
+    reward_success: float = 1.0
+    """r_succ of Eq. 8 (DQN: 1)."""
+    reward_nav: float = -0.001
+    """r_nav of Eq. 8, when the robot moved away from the goal (DQN: -0.001)."""
+    reward_collision: float = -1.0
+    """r_coll of Eq. 8 (DQN: -1)."""
+    learning_rate: float = 1e-4
+    """Adam learning rate (Table I)."""
+    gamma: float = 0.99
+    """Discount factor (Table I)."""
+    start_epsilon: float = 1.0
+    """Initial exploration epsilon (Table I)."""
+    end_epsilon: float = 0.05
+    """Final exploration epsilon (Table I)."""
+    exploration_fraction: float = 0.5
+    """Fraction of the step budget over which epsilon decays linearly (CleanRL)."""
+    batch_size: int = 64
+    """Minibatch size (Table I)."""
+    buffer_size: int = 1_000_000
+    """Replay capacity in transitions (Table I); never allocated beyond the step budget."""
+    learning_starts: int = 10_000
+    """Env steps of pure exploration before the first update (CleanRL)."""
+    train_frequency: int = 4
+    """Env steps per gradient update (CleanRL)."""
+    target_update_every: int = 1_000
+    """Env steps between hard copies of the Q network into the target network (CleanRL)."""
+    double_q: bool = False
+    """Double DQN targets (van Hasselt et al.); the paper uses plain DQN."""
+    n_step: int = 1
+    """Steps of the bootstrapped return; 1 is the paper's one-step DQN target."""
+    max_grad_norm: float = 10.0
+    """Gradient-norm clip of each update."""
+    checkpoint_every: int = 50_000
+    """Env steps between periodic checkpoints (``checkpoints/step_XXXXXXXX.pt``); ``latest.pt`` is rewritten
+    at each of them and at the end."""
+    rolling_window: int = 100
+    """Episodes in the rolling success rate of the curve and the progress bar."""
+    device: str = "cpu"
+    """Torch device (``cuda`` when present and wanted)."""
+    torch_threads: int = 1
+    """Intra-op CPU threads of torch (1 leaves the other core to the simulator on a 2-core machine)."""
+
+
+@dataclass(frozen=True)
+class TD3Config:
+    """Local-map TD3 with the fused action map critic (Sec. IV, Table I)."""
+
+    suite: str = "paper12-v0"
+    """Suite name or folder of the training scene."""
+    scene: str = "a"
+    """Training scene id."""
+    observation: str = "local_map"
+    """Observation name; ``local_map`` feeds the critic (M, M_a) (5 channels), others concatenate V_a."""
+    seed: int = 0
+    """Seeds the network initialisation, exploration noise, minibatch sampling and the training episodes."""
+    total_steps: int = 300_000
+    """Env steps of training (ignored when ``episodes`` is set)."""
+    episodes: int | None = None
+    """Number of training episodes instead of a step budget (Table I: 2500)."""
+    max_steps: int = 2_000
+    """Step limit T_max of one training episode (Sec. IV-A: 2,000)."""
+    reward_step: float = -0.05
+    """r_step of Eq. 8 during training (Sec. IV-A, TD3: -0.05)."""
+    reward_success: float = 5.0
+    """r_succ of Eq. 8 (TD3: 5)."""
+    reward_nav: float = -0.1
+    """r_nav of Eq. 8 (TD3: -0.1)."""
+    reward_collision: float = -5.0
+    """r_coll of Eq. 8 (TD3: -5)."""
+    actor_learning_rate: float = 5e-5
+    """Adam learning rate of the actor (Table I)."""
+    critic_learning_rate: float = 1e-3
+    """Adam learning rate of the critics (Table I)."""
+    gamma: float = 0.99
+    """Discount factor (Table I)."""
+    start_noise: float = 1.0
+    """Initial std of the Gaussian exploration noise, as a fraction of each action's half range (Table I)."""
+    end_noise: float = 0.05
+    """Final exploration noise std, same units (Table I)."""
+    exploration_fraction: float = 0.5
+    """Fraction of the step budget over which the exploration noise decays linearly."""
+    policy_noise: float = 0.2
+    """Target policy smoothing noise std, fraction of the half range (Table I)."""
+    noise_clip: float = 0.5
+    """Clip of the target smoothing noise, fraction of the half range (TD3 paper)."""
+    policy_delay: int = 2
+    """Critic updates per actor and target update (Table I)."""
+    tau: float = 0.005
+    """Soft target update factor (Table I)."""
+    batch_size: int = 64
+    """Minibatch size (Table I)."""
+    buffer_size: int = 200_000
+    """Replay capacity in transitions (Table I)."""
+    learning_starts: int = 10_000
+    """Env steps of uniform random actions before the first update (CleanRL: 25e3, shortened for CPU)."""
+    train_frequency: int = 2
+    """Env steps per critic update."""
+    checkpoint_every: int = 50_000
+    """Env steps between periodic checkpoints."""
+    rolling_window: int = 100
+    """Episodes in the rolling success rate."""
+    device: str = "cpu"
+    """Torch device."""
+    torch_threads: int = 1
+    """Intra-op CPU threads of torch."""
+
+
+AgentConfig = DQNConfig | TD3Config
+_KINDS: dict[str, type] = {"dqn": DQNConfig, "td3": TD3Config}
+
+
+def config_to_dict(config: AgentConfig) -> dict[str, Any]:
+    """``{"kind": "dqn"|"td3", **fields}``, JSON-ready."""
+    kind = "dqn" if isinstance(config, DQNConfig) else "td3"
+    return {"kind": kind, **dataclasses.asdict(config)}
+
+
+def config_from_dict(data: dict[str, Any]) -> AgentConfig:
+    """The config saved by :func:`config_to_dict`; an unknown kind or key is an AgentConfigError naming it."""
+    data = dict(data)
+    kind = data.pop("kind", None)
+    if kind not in _KINDS:
+        raise AgentConfigError(f"config kind {kind!r} is unknown; expected 'dqn' or 'td3'")
+    cls = _KINDS[kind]
+    known = {f.name for f in fields(cls)}
+    unknown = sorted(set(data) - known)
+    if unknown:
+        raise AgentConfigError(f"{kind} config has unknown key(s) {unknown}; known keys: {sorted(known)}")
+    return cls(**data)

@@ -1,0 +1,132 @@
+"""The agent folder shared by the training loops: config.json, the CSV curve, checkpoints (layout in the package
+docstring)."""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import json
+import signal
+import subprocess
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from benchmark.agents.config import AgentConfig, AgentConfigError, config_from_dict, config_to_dict
+from benchmark.env import package_version
+
+__all__ = ["BUDGET_FIELDS", "CURVE_FIELDS", "Curve", "load_config", "prepare_folder", "save_torch"]
+
+CURVE_FIELDS = ("episode", "steps", "total_steps", "return", "outcome", "rolling_sr", "exploration", "loss")
+"""Columns of ``curve.csv``: episode index, its steps, env steps so far, its return, its outcome, the success
+rate over the last ``rolling_window`` episodes, epsilon (DQN) or noise std (TD3) at its end, mean TD loss of
+its updates (empty before learning starts)."""
+BUDGET_FIELDS = ("total_steps", "episodes", "checkpoint_every", "device", "torch_threads")
+"""Config fields a ``--resume`` may change (the budget and where it runs); any other change is an error."""
+
+
+def _git_commit() -> str:
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True, cwd=Path(__file__).parent
+        )
+        return out.stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def load_config(folder: Path) -> AgentConfig:
+    """The config of an agent folder; AgentConfigError when it has none."""
+    path = Path(folder) / "config.json"
+    if not path.exists():
+        raise AgentConfigError(f"{str(folder)!r} is not an agent folder (no config.json); train one first")
+    return config_from_dict(json.loads(path.read_text())["config"])
+
+
+def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
+    """Creates the folder and writes config.json; returns True when a checkpoint to resume from exists.
+
+    Raises:
+        AgentConfigError: resuming with a config that differs outside :data:`BUDGET_FIELDS`, or writing a new
+            run into a folder that already holds one.
+    """
+    out = Path(out)
+    latest = out / "checkpoints" / "latest.pt"
+    if resume and latest.exists():
+        old = config_to_dict(load_config(out))
+        new = config_to_dict(config)
+        changed = sorted(k for k in new if k not in BUDGET_FIELDS and old.get(k) != new[k])
+        if changed:
+            raise AgentConfigError(
+                f"--resume with a different config: {[(k, old.get(k), new[k]) for k in changed]}; "
+                f"only {list(BUDGET_FIELDS)} may change"
+            )
+    elif (out / "config.json").exists() and not resume:
+        raise AgentConfigError(f"{str(out)!r} already holds an agent; pass --resume or choose another --out")
+    (out / "checkpoints").mkdir(parents=True, exist_ok=True)
+    meta = {"config": config_to_dict(config), "git_commit": _git_commit(), "package_version": package_version()}
+    (out / "config.json").write_text(json.dumps(meta, indent=2) + "\n")
+    return resume and latest.exists()
+
+
+class Curve:
+    """Appends rows to ``curve.csv`` (the header once), flushing each so a killed run keeps its curve."""
+
+    def __init__(self, path: Path, resume: bool, keep_episodes: int) -> None:
+        if resume and path.exists():
+            # Drop rows of episodes after the checkpoint, which the resumed run plays again.
+            with path.open(newline="") as f:
+                rows = [r for r in csv.DictReader(f) if int(r["episode"]) < keep_episodes]
+        else:
+            rows = []
+        self._file = path.open("w", newline="")
+        self._writer = csv.DictWriter(self._file, fieldnames=CURVE_FIELDS)
+        self._writer.writeheader()
+        self._writer.writerows(rows)
+        self._file.flush()
+
+    def write(self, **row: Any) -> None:
+        self._writer.writerow(row)
+        self._file.flush()
+
+    def close(self) -> None:
+        self._file.close()
+
+
+def save_torch(obj: Any, path: Path) -> None:
+    """``torch.save`` through a temporary file, so a kill never leaves a half-written checkpoint."""
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(obj, tmp)
+    tmp.replace(path)
+
+
+_STOP = threading.Event()
+
+
+@contextlib.contextmanager
+def stop_on_sigterm() -> Iterator[None]:
+    """While active, SIGTERM and Ctrl-C ask the training loop to stop at the next step instead of killing it, so
+    the run still writes its checkpoint, weights and visit grid (and can be resumed)."""
+    _STOP.clear()
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {sig: signal.getsignal(sig) for sig in (signal.SIGTERM, signal.SIGINT)}
+    for sig in previous:
+        signal.signal(sig, lambda *_: _STOP.set())
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
+def interrupted(bar: Any = None) -> bool:
+    """True once a stop was requested (it is then reported once through the progress bar)."""
+    if _STOP.is_set() and bar is not None and not getattr(bar, "_stop_reported", False):
+        bar.write("stop requested: writing checkpoint, weights and visit grid")
+        bar._stop_reported = True
+    return _STOP.is_set()

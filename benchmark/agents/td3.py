@@ -1,0 +1,200 @@
+"""Local-map TD3 training (paper Sec. IV, Table I), CleanRL-style: one function that reads top to bottom.
+
+    from benchmark.agents.config import TD3Config
+    from benchmark.agents.td3 import train_td3
+    train_td3(TD3Config(scene="a", total_steps=300_000), "data/agents/td3-a")
+
+Twin critics on (M, M_a) (the paper's fused action map) for ``local_map``, clipped double-Q targets with
+target policy smoothing, delayed actor and soft target updates. Exploration is Gaussian noise on the actor's
+action whose std decays linearly from ``start_noise`` to ``end_noise`` (fractions of each action's half range:
+0.125 m/s for v, 1 rad/s for w), preceded by ``learning_starts`` uniform random actions. Training uses the env's
+random episodes. Randomness, checkpoints and ``resume`` as in :mod:`benchmark.agents.dqn`.
+"""
+
+from __future__ import annotations
+
+import collections
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from tqdm import tqdm
+
+from benchmark.agents.config import TD3Config
+from benchmark.agents.dqn import linear_schedule
+from benchmark.agents.folder import Curve, interrupted, prepare_folder, save_torch, stop_on_sigterm
+from benchmark.agents.networks import TD3Actor, TD3Critic, init_parameters, to_tensor
+from benchmark.agents.replay import ReplayBuffer
+from benchmark.agents.visits import VisitGrid
+from benchmark.env import TD3_HIGH, TD3_LOW, NavEnv, RewardConfig
+
+__all__ = ["train_td3"]
+
+
+def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress: bool = True) -> Path:
+    """Trains a TD3 agent into the folder ``out`` and returns it (layout: :mod:`benchmark.agents`)."""
+    out = Path(out)
+    resuming = prepare_folder(out, config, resume)
+    torch.set_num_threads(config.torch_threads)
+    device = torch.device(config.device)
+    rng = np.random.default_rng(config.seed)
+    generator = torch.Generator().manual_seed(config.seed)
+    low, high = TD3_LOW.astype(np.float32), TD3_HIGH.astype(np.float32)
+    half_range = (high - low) / 2.0
+    half_range_t = torch.as_tensor(half_range, device=device)
+    low_t, high_t = torch.as_tensor(low, device=device), torch.as_tensor(high, device=device)
+
+    reward = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision)
+    env = NavEnv(
+        config.suite,
+        config.scene,
+        observation=config.observation,
+        action="td3",
+        max_steps=config.max_steps,
+        seed=config.seed,
+        reward=reward,
+    )
+    space = env.observation_space
+    actor = init_parameters(TD3Actor(config.observation, space), generator).to(device)
+    critic1 = init_parameters(TD3Critic(config.observation, space), generator).to(device)
+    critic2 = init_parameters(TD3Critic(config.observation, space), generator).to(device)
+    actor_target = TD3Actor(config.observation, space).to(device)
+    critic1_target = TD3Critic(config.observation, space).to(device)
+    critic2_target = TD3Critic(config.observation, space).to(device)
+    actor_target.load_state_dict(actor.state_dict())
+    critic1_target.load_state_dict(critic1.state_dict())
+    critic2_target.load_state_dict(critic2.state_dict())
+    actor_optimizer = torch.optim.Adam(actor.parameters(), lr=config.actor_learning_rate)
+    critic_optimizer = torch.optim.Adam(
+        list(critic1.parameters()) + list(critic2.parameters()), lr=config.critic_learning_rate
+    )
+    budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
+    buffer = ReplayBuffer(min(config.buffer_size, budget), space, (2,), np.float32)
+    visits = VisitGrid(env.suite_scene.map().grid.shape, env.suite_scene.map().resolution)
+    outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
+    modules = {
+        "actor": actor, "critic1": critic1, "critic2": critic2, "actor_target": actor_target,
+        "critic1_target": critic1_target, "critic2_target": critic2_target,
+        "actor_optimizer": actor_optimizer, "critic_optimizer": critic_optimizer,
+    }  # fmt: skip
+    global_step, episode, updates = 0, 0, 0
+    if resuming:
+        state = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)
+        for name, module in modules.items():
+            module.load_state_dict(state[name])
+        rng.bit_generator.state = state["rng"]
+        env.np_random.bit_generator.state = state["env_rng"]
+        visits.counts[:] = state["visits"]
+        outcomes.extend(state["outcomes"])
+        global_step, episode, updates = state["global_step"], state["episode"], state["updates"]
+        buffer.load(out / "checkpoints" / "latest_replay.npz")
+    curve = Curve(out / "curve.csv", resuming, episode)
+
+    def checkpoint() -> None:
+        state = {name: module.state_dict() for name, module in modules.items()}
+        state.update(
+            rng=rng.bit_generator.state, env_rng=env.np_random.bit_generator.state, visits=visits.counts.copy(),
+            outcomes=list(outcomes), global_step=global_step, episode=episode, updates=updates,
+        )  # fmt: skip
+        weights = {"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()}
+        save_torch({**weights, "global_step": global_step}, out / "checkpoints" / f"step_{global_step:08d}.pt")
+        buffer.save(out / "checkpoints" / "latest_replay.npz")
+        save_torch(state, out / "checkpoints" / "latest.pt")
+
+    def done() -> bool:
+        return global_step >= config.total_steps if config.episodes is None else episode >= config.episodes
+
+    bar = tqdm(total=budget if config.episodes is None else config.episodes, disable=not progress, mininterval=2.0)
+    bar.update(global_step if config.episodes is None else episode)
+    obs, _ = env.reset(seed=None if resuming else config.seed)
+    episode_return, episode_steps, losses = 0.0, 0, []
+    next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
+    with stop_on_sigterm():
+        while not done() and not interrupted(bar):
+            # Uniform random actions first, then the actor plus decaying Gaussian noise, clipped to the box.
+            noise = linear_schedule(
+                config.start_noise, config.end_noise, config.exploration_fraction * budget, global_step
+            )
+            if global_step < config.learning_starts:
+                action = rng.uniform(low, high).astype(np.float32)
+            else:
+                with torch.no_grad():
+                    obs_t = to_tensor(obs, device)
+                    obs_t = {k: v[None] for k, v in obs_t.items()} if isinstance(obs_t, dict) else obs_t[None]
+                    action = actor(obs_t)[0].cpu().numpy()
+                action = np.clip(action + rng.normal(0.0, noise * half_range), low, high).astype(np.float32)
+
+            next_obs, reward, terminated, truncated, info = env.step(action)
+            global_step += 1
+            episode_steps += 1
+            episode_return += reward
+            visits.add(*info["pose"][:2])
+            if config.episodes is None:
+                bar.update(1)
+            buffer.add(obs, action, reward, 0.0 if terminated else config.gamma, next_obs)
+            obs = next_obs
+
+            # Critic update every train_frequency steps; actor and targets every policy_delay critic updates.
+            if global_step > config.learning_starts and global_step % config.train_frequency == 0:
+                batch = buffer.sample(config.batch_size, rng)
+                b_obs, b_next = to_tensor(batch["obs"], device), to_tensor(batch["next_obs"], device)
+                actions = torch.as_tensor(batch["actions"], device=device)
+                rewards = torch.as_tensor(batch["rewards"], device=device)
+                discounts = torch.as_tensor(batch["discounts"], device=device)
+                with torch.no_grad():
+                    smoothing = torch.as_tensor(
+                        rng.normal(0.0, config.policy_noise, size=(len(actions), 2)), device=device
+                    )
+                    smoothing = smoothing.float().clamp(-config.noise_clip, config.noise_clip) * half_range_t
+                    next_actions = torch.maximum(torch.minimum(actor_target(b_next) + smoothing, high_t), low_t)
+                    next_q = torch.min(critic1_target(b_next, next_actions), critic2_target(b_next, next_actions))
+                    td_target = rewards + discounts * next_q
+                critic_loss = F.mse_loss(critic1(b_obs, actions), td_target) + F.mse_loss(
+                    critic2(b_obs, actions), td_target
+                )
+                critic_optimizer.zero_grad()
+                critic_loss.backward()
+                critic_optimizer.step()
+                losses.append(critic_loss.item())
+                updates += 1
+                if updates % config.policy_delay == 0:
+                    actor_loss = -critic1(b_obs, actor(b_obs)).mean()
+                    actor_optimizer.zero_grad()
+                    actor_loss.backward()
+                    actor_optimizer.step()
+                    with torch.no_grad():
+                        for net, target in (
+                            (actor, actor_target),
+                            (critic1, critic1_target),
+                            (critic2, critic2_target),
+                        ):
+                            for p, tp in zip(net.parameters(), target.parameters(), strict=True):
+                                tp.mul_(1.0 - config.tau).add_(p, alpha=config.tau)
+
+            if terminated or truncated:
+                outcomes.append(info["outcome"] == "success")
+                sr = sum(outcomes) / len(outcomes)
+                curve.write(
+                    episode=episode, steps=episode_steps, total_steps=global_step, outcome=info["outcome"],
+                    rolling_sr=f"{sr:.4f}", exploration=f"{noise:.4f}", loss=f"{np.mean(losses):.6f}" if losses else "",
+                    **{"return": f"{episode_return:.4f}"},
+                )  # fmt: skip
+                episode += 1
+                if config.episodes is not None:
+                    bar.update(1)
+                bar.set_postfix(episode=episode, sr=f"{sr:.2f}", noise=f"{noise:.2f}")
+                obs, _ = env.reset()
+                episode_return, episode_steps, losses = 0.0, 0, []
+                if global_step >= next_checkpoint:
+                    checkpoint()
+                    next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
+
+    checkpoint()
+    save_torch({"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()},
+               out / "model.pt")  # fmt: skip
+    visits.save(out / "visits.npy")
+    curve.close()
+    bar.close()
+    env.close()
+    return out

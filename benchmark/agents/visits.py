@@ -1,0 +1,39 @@
+"""Visit-count grid of the training scene: how often the robot centre was in each map pixel (input of Eq. 13).
+
+Pixel convention of DESIGN.md section 2: row 0 is the top row, pixel (r, c) covers x in [c R, (c + 1) R) and
+y in [H_m - (r + 1) R, H_m - r R). Saved as ``visits.npy``, int64 of the scene map's shape (200 x 200 for a
+10 m scene at 0.05 m/px); it sums to the number of training steps.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["VisitGrid"]
+
+
+class VisitGrid:
+    """Counts of robot-centre positions per map pixel.
+
+    Args:
+        shape: (H, W) pixels of the scene map.
+        resolution: m per pixel.
+    """
+
+    def __init__(self, shape: tuple[int, int], resolution: float = 0.05) -> None:
+        self.counts = np.zeros(shape, dtype=np.int64)
+        self.resolution = float(resolution)
+        self.height_m = shape[0] * self.resolution
+
+    def add(self, x: float, y: float) -> None:
+        """Counts one step at world position (x, y) m (clamped to the grid)."""
+        h, w = self.counts.shape
+        row = min(max(int((self.height_m - y) / self.resolution), 0), h - 1)
+        col = min(max(int(x / self.resolution), 0), w - 1)
+        self.counts[row, col] += 1
+
+    def save(self, path: Path) -> None:
+        """Writes ``counts`` as ``.npy``."""
+        np.save(path, self.counts)

@@ -1,0 +1,300 @@
+"""DRL agents: network shapes and ranges, a TD step, short training runs and their artefacts, checkpoints,
+visit counts, resume, and loading an agent as a runner policy."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import torch.nn.functional as F
+
+from benchmark.agents.cli import main as agents_main
+from benchmark.agents.config import AgentConfigError, DQNConfig, TD3Config, config_from_dict, config_to_dict
+from benchmark.agents.dqn import train_dqn
+from benchmark.agents.networks import APRec, DQNNetwork, TD3Actor, TD3Critic, init_parameters
+from benchmark.agents.policy import load_dqn_policy, load_td3_policy
+from benchmark.agents.replay import ReplayBuffer
+from benchmark.agents.visits import VisitGrid
+from benchmark.env import DQN_ACTIONS, NavEnv
+from benchmark.observations import get_observation
+from benchmark.policies import check_policy, load_policy
+from scenegen.suites import write_suite
+from tests.benchmark.test_world import box_room
+
+OBSERVATIONS = (
+    "local_map", "dense", "sparse", "minpool", "ipaprec", "local_map_va", "local_map_op_vg_va", "local_map_o_vg",
+)  # fmt: skip
+SHORT = ["--suite", "", "--scene", "room", "--max-steps", "120", "--learning-starts", "150", "--seed", "3"]
+
+
+def batch_of(space, n: int, seed: int = 0):
+    space.seed(seed)
+    samples = [space.sample() for _ in range(n)]
+    if isinstance(samples[0], dict):
+        return {k: torch.as_tensor(np.stack([s[k] for s in samples])) for k in samples[0]}
+    return torch.as_tensor(np.stack(samples))
+
+
+@pytest.fixture(scope="module")
+def room_suite(tmp_path_factory) -> Path:
+    return write_suite(tmp_path_factory.mktemp("agents") / "s", "empty", [box_room(4.0)], episodes_per_scene=2)
+
+
+def train(suite: Path, algo: str, out: Path, steps: int, *extra: str) -> Path:
+    args = [a if a else str(suite) for a in SHORT]
+    rc = agents_main(["train", algo, *args, "--steps", str(steps), "--checkpoint-every", "200", "--out", str(out),
+                      "--no-progress", *extra])  # fmt: skip
+    assert rc == 0
+    return out
+
+
+def read_curve(folder: Path) -> list[dict[str, str]]:
+    with (folder / "curve.csv").open(newline="") as f:
+        return list(csv.DictReader(f))
+
+
+@pytest.fixture(scope="module")
+def dqn_dir(room_suite, tmp_path_factory) -> Path:
+    return train(room_suite, "dqn", tmp_path_factory.mktemp("dqn") / "agent", 400, "--n-step", "3")
+
+
+@pytest.mark.parametrize("name", OBSERVATIONS)
+def test_networks_give_three_q_values_a_boxed_action_and_one_value_per_sample(name):
+    space = get_observation(name).space()
+    obs = batch_of(space, 5)
+    q = DQNNetwork(name, space)(obs)
+    actions = TD3Actor(name, space)(obs)
+    value = TD3Critic(name, space)(obs, actions)
+    assert q.shape == (5, 3) and actions.shape == (5, 2) and value.shape == (5,)
+
+
+def test_td3_actor_keeps_v_in_0_to_025_and_w_in_minus1_to_1_even_when_saturated():
+    space = get_observation("local_map").space()
+    actor = TD3Actor("local_map", space)
+    with torch.no_grad():
+        for p in actor.head.parameters():
+            p.mul_(1e3)  # drive Tanh into saturation
+        actions = actor(batch_of(space, 64))
+    v, w = actions[:, 0], actions[:, 1]
+    assert float(v.min()) >= 0.0 and float(v.max()) <= 0.25
+    assert float(w.min()) >= -1.0 and float(w.max()) <= 1.0
+    with torch.no_grad():
+        last = actor.head[-1]
+        last.weight.zero_()
+        last.bias.copy_(torch.tensor([100.0, -100.0]))
+        high_v = actor(batch_of(space, 1))[0]
+        last.bias.copy_(torch.tensor([-100.0, 100.0]))
+        low_v = actor(batch_of(space, 1))[0]
+    assert high_v.tolist() == [0.25, -1.0] and low_v.tolist() == [0.0, 1.0]  # both ends are reachable
+
+
+def test_aprec_starts_as_the_reciprocal_of_the_range():
+    layer = APRec(3)
+    assert torch.allclose(layer(torch.tensor([[0.5, 1.0, 2.0]])), torch.tensor([[2.0, 1.0, 0.5]]))
+    assert torch.equal(layer.beta.detach(), torch.full((3,), -1.0))
+
+
+def test_same_generator_seed_gives_the_same_weights_and_another_seed_does_not():
+    space = get_observation("local_map").space()
+
+    def weights(seed):
+        net = init_parameters(DQNNetwork("local_map", space), torch.Generator().manual_seed(seed))
+        return torch.cat([p.flatten() for p in net.parameters()])
+
+    assert torch.equal(weights(1), weights(1)) and not torch.equal(weights(1), weights(2))
+
+
+def test_one_adam_step_lowers_the_dqn_td_loss_on_a_fixed_batch():
+    space = get_observation("local_map").space()
+    q = init_parameters(DQNNetwork("local_map", space), torch.Generator().manual_seed(0))
+    obs = batch_of(space, 32)
+    actions = torch.arange(32) % 3
+    target = torch.linspace(-1.0, 1.0, 32)
+    optimizer = torch.optim.Adam(q.parameters(), lr=1e-3)
+
+    def loss():
+        return F.smooth_l1_loss(q(obs).gather(1, actions[:, None]).squeeze(1), target)
+
+    before = loss()
+    optimizer.zero_grad()
+    before.backward()
+    optimizer.step()
+    assert loss().item() < before.item()
+
+
+def test_one_adam_step_lowers_the_td3_critic_loss_on_a_fixed_batch():
+    space = get_observation("local_map").space()
+    critic = init_parameters(TD3Critic("local_map", space), torch.Generator().manual_seed(0))
+    obs = batch_of(space, 32)
+    actions = torch.stack([torch.linspace(0, 0.25, 32), torch.linspace(-1, 1, 32)], dim=1)
+    target = torch.linspace(-5.0, 5.0, 32)
+    optimizer = torch.optim.Adam(critic.parameters(), lr=1e-3)
+    before = F.mse_loss(critic(obs, actions), target)
+    optimizer.zero_grad()
+    before.backward()
+    optimizer.step()
+    assert F.mse_loss(critic(obs, actions), target).item() < before.item()
+
+
+def test_replay_buffer_returns_bit_packed_maps_exactly():
+    space = get_observation("local_map_o_vg").space()
+    buffer = ReplayBuffer(10, space, (), np.int64)
+    obs = {"map": (np.arange(3600).reshape(1, 60, 60) % 7 == 0).astype(np.float32), "vector": np.array([0.3, -0.2])}
+    buffer.add(obs, 2, 0.5, 0.99, obs)
+    got = buffer.sample(4, np.random.default_rng(0))
+    assert np.array_equal(got["obs"]["map"][0], obs["map"]) and np.allclose(got["next_obs"]["vector"][0], [0.3, -0.2])
+    assert got["actions"].tolist() == [2] * 4 and np.allclose(got["discounts"], 0.99)
+
+
+def test_visit_grid_counts_the_robot_centre_pixel_with_row_zero_on_top():
+    grid = VisitGrid((200, 200))
+    grid.add(0.01, 9.99)
+    grid.add(5.0, 0.01)
+    assert grid.counts[0, 0] == 1 and grid.counts[199, 100] == 1 and grid.counts.sum() == 2
+
+
+def test_config_round_trips_and_rejects_unknown_keys():
+    config = DQNConfig(total_steps=10, n_step=3)
+    assert config_from_dict(config_to_dict(config)) == config
+    with pytest.raises(AgentConfigError, match="lerning_rate"):
+        config_from_dict({"kind": "dqn", "lerning_rate": 1.0})
+
+
+def test_short_dqn_run_writes_every_artefact(dqn_dir):
+    for name in ("config.json", "model.pt", "curve.csv", "visits.npy", "checkpoints/latest.pt",
+                 "checkpoints/latest_replay.npz"):  # fmt: skip
+        assert (dqn_dir / name).is_file(), name
+    assert list((dqn_dir / "checkpoints").glob("step_*.pt"))
+    meta = json.loads((dqn_dir / "config.json").read_text())
+    assert meta["config"]["kind"] == "dqn" and meta["config"]["n_step"] == 3 and "git_commit" in meta
+    rows = read_curve(dqn_dir)
+    assert rows and list(rows[0]) == ["episode", "steps", "total_steps", "return", "outcome", "rolling_sr",
+                                      "exploration", "loss"]  # fmt: skip
+    assert [int(r["episode"]) for r in rows] == list(range(len(rows)))
+    assert {r["outcome"] for r in rows} <= {"success", "collision", "timeout"}
+
+
+def test_visit_counts_sum_to_the_number_of_training_steps(dqn_dir, room_suite):
+    visits = np.load(dqn_dir / "visits.npy")
+    assert visits.shape == NavEnv(room_suite, "room")._grid.shape and visits.dtype == np.int64
+    assert int(visits.sum()) == 400
+    assert int(visits.sum()) >= sum(int(r["steps"]) for r in read_curve(dqn_dir))
+
+
+def test_reloading_a_checkpoint_gives_identical_actions(dqn_dir):
+    final = sorted((dqn_dir / "checkpoints").glob("step_*.pt"))[-1]
+    a = load_dqn_policy(dqn_dir)
+    b = load_dqn_policy(dqn_dir, checkpoint=str(final.relative_to(dqn_dir)))
+    space = get_observation("local_map").space()
+    space.seed(5)
+    for _ in range(20):
+        obs = space.sample()
+        assert a.act(obs) == b.act(obs)
+        assert a.act(obs) in DQN_ACTIONS
+        assert torch.equal(a.network(torch.as_tensor(obs)[None]), b.network(torch.as_tensor(obs)[None]))
+
+
+def test_a_trained_agent_is_a_runner_policy(dqn_dir):
+    policy = load_policy(f"dqn:{dqn_dir}")
+    check_policy(policy)
+    assert policy.observation.name == "local_map"
+    with pytest.raises(AgentConfigError, match="dqn agent"):
+        load_td3_policy(dqn_dir)
+
+
+def test_resume_continues_the_curve_and_the_visit_counts(room_suite, tmp_path):
+    out = train(room_suite, "dqn", tmp_path / "agent", 300)
+    first = read_curve(out)
+    checkpoint_episode = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)["episode"]
+    train(room_suite, "dqn", out, 600, "--resume")
+    rows = read_curve(out)
+    assert rows[:checkpoint_episode] == first[:checkpoint_episode]
+    assert [int(r["episode"]) for r in rows] == list(range(len(rows))) and len(rows) > len(first)
+    assert int(rows[-1]["total_steps"]) > int(first[-1]["total_steps"])
+    assert int(np.load(out / "visits.npy").sum()) == 600
+
+
+def test_resume_refuses_a_changed_hyperparameter_in_one_line(room_suite, dqn_dir, capsys):
+    args = [a if a else str(room_suite) for a in SHORT]
+    rc = agents_main(["train", "dqn", *args, "--n-step", "3", "--gamma", "0.9", "--out", str(dqn_dir), "--resume"])
+    assert rc == 2 and "gamma" in capsys.readouterr().err
+    with pytest.raises(AgentConfigError, match="already holds an agent"):
+        train_dqn(DQNConfig(suite=str(room_suite), scene="room"), dqn_dir)
+
+
+def test_the_same_seed_gives_the_same_curve(room_suite, tmp_path):
+    a = train(room_suite, "dqn", tmp_path / "a", 250)
+    b = train(room_suite, "dqn", tmp_path / "b", 250)
+    assert read_curve(a) == read_curve(b)
+    assert np.array_equal(np.load(a / "visits.npy"), np.load(b / "visits.npy"))
+
+
+def test_short_td3_run_gives_a_policy_acting_in_the_action_box(room_suite, tmp_path):
+    out = train(room_suite, "td3", tmp_path / "td3", 300)
+    assert all((out / n).is_file() for n in ("model.pt", "curve.csv", "visits.npy", "checkpoints/latest.pt"))
+    assert int(np.load(out / "visits.npy").sum()) == 300
+    policy = load_policy(f"td3:{out}")
+    space = get_observation("local_map").space()
+    space.seed(1)
+    for _ in range(10):
+        v, w = policy.act(space.sample())
+        assert 0.0 <= v <= 0.25 and -1.0 <= w <= 1.0
+    assert TD3Config().policy_delay == 2 and TD3Config().tau == 0.005
+
+
+def test_register_adds_train_dqn_and_td3_with_every_hyperparameter():
+    import argparse
+
+    from benchmark.agents.cli import register
+
+    parser = argparse.ArgumentParser()
+    register(parser.add_subparsers(dest="command"))
+    args = parser.parse_args(["train", "td3", "--out", "x", "--steps", "5", "--tau", "0.01", "--seed", "2"])
+    assert (args.algorithm, args.total_steps, args.tau, args.seed, args.resume) == ("td3", 5, 0.01, 2, False)
+    args = parser.parse_args(["train", "dqn", "--out", "x", "--episodes", "7", "--double-q", "true", "--resume"])
+    assert (args.episodes, args.double_q, args.resume) == (7, True, True)
+
+
+def test_the_trainer_advances_curriculum_stages_when_the_threshold_is_met(tmp_path):
+    # Two one-scene stages; threshold 0 is met by any window of 2 episodes, so stage 1 starts at episode 2.
+    suite = write_suite(
+        tmp_path / "s", "two", [box_room(4.0), dataclasses.replace(box_room(4.0), id="room2")], episodes_per_scene=2
+    )
+    curriculum = {
+        "format": "scenebench-curriculum",
+        "version": 1,
+        "reference": "",
+        "order": "similarity",
+        "params": {},
+        "stages": [
+            {"stage": 0, "scenes": [{"id": "room", "suite": str(suite)}]},
+            {"stage": 1, "scenes": [{"id": "room2", "suite": str(suite)}]},
+        ],
+    }
+    (tmp_path / "curriculum.json").write_text(json.dumps(curriculum))
+    out = train(
+        suite,
+        "dqn",
+        tmp_path / "agent",
+        300,
+        "--curriculum",
+        str(tmp_path / "curriculum.json"),
+        "--curriculum-window",
+        "2",
+        "--curriculum-threshold",
+        "0.0",
+        "--max-steps",
+        "40",
+    )
+    with (out / "curriculum.csv").open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["stage"]) for r in rows[:3]] == [0, 1, 1]
+    assert rows[1]["advanced"] == "1" and all(r["scene"] == "room2" for r in rows[1:])
+    # Visits only count the config's own training scene ("room"), i.e. the first two episodes.
+    curve = read_curve(out)
+    assert int(np.load(out / "visits.npy").sum()) == sum(int(r["steps"]) for r in curve[:2])
