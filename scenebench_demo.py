@@ -127,7 +127,7 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
             progress=False,
         )
     print("[demo] fitting success rate against similarity and complexity, ranking scenes, writing the report")
-    report = fit_runs(list(runs.values()), out=out / "report")
+    report_html = fit_runs(list(runs.values()), out=out / "report")
     print(f"[demo] submitting the agent to the leaderboard ({settings.protocol})")
     from leaderboard.cli import submit
     from leaderboard.storage import default_db_path
@@ -135,16 +135,23 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
     db = db or default_db_path()
     submitted = submit(db, _submission(agent, out / "submission"), settings.protocol)
     table = summarize(pd.concat([to_frame(read_journal(p)) for p in runs.values()], ignore_index=True))
+    table["policy"] = table["policy"].map({v: k for k, v in policies.items()})
     pooled = table.groupby("policy")[["sr", "spl", "barn", "collision"]].mean().sort_values("sr", ascending=False)
     print("\nper-policy means over the 12 scenes:")
     print(pooled.round(3).to_string())
-    ranking = pd.read_csv(report / "tables" / "ranking.csv") if (report / "tables" / "ranking.csv").exists() else None
+    ranking_csv = report_html.parent / "tables" / "ranking.csv"
+    ranking = pd.read_csv(ranking_csv) if ranking_csv.exists() else None
     if ranking is not None:
         print("\nscenes by difficulty:")
         print(ranking[["rank", "scene", "sr", "sr_low", "sr_high", "tier"]].round(3).to_string(index=False))
     print(f"\nleaderboard: submission {submitted['id']} {submitted['status']} in {db}")
     print(f"\ndemo finished in {time.perf_counter() - started:.0f} s; outputs:")
-    outputs = {**{f"run:{k}": v for k, v in runs.items()}, "report": report / "report.html", "leaderboard_db": db}
+    outputs = {
+        **{f"run:{k}": v for k, v in runs.items()},
+        "report": report_html,
+        "tables": ranking_csv.parent,
+        "leaderboard_db": db,
+    }
     for name, path in outputs.items():
         print(f"  {name:16s} {path}")
     return outputs

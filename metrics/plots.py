@@ -122,7 +122,8 @@ def plot_ranking(ranking: pd.DataFrame, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(6, 3.6))
     colours = {"easy": "tab:green", "medium": "tab:orange", "hard": "tab:red"}
     x = np.arange(len(ranking))
-    err = np.vstack([ranking["sr"] - ranking["sr_low"], ranking["sr_high"] - ranking["sr"]])
+    # Clipped at 0: an interval bound can sit a rounding error on the wrong side of its estimate (SR = 1).
+    err = np.clip(np.vstack([ranking["sr"] - ranking["sr_low"], ranking["sr_high"] - ranking["sr"]]), 0.0, None)
     ax.bar(x, ranking["sr"], yerr=err, capsize=3, color=[colours.get(t, "tab:blue") for t in ranking["tier"]])
     ax.set_xticks(x, ranking["scene"].astype(str))
     ax.set_ylabel("pooled success rate")
