@@ -230,11 +230,21 @@ def _sandbox_main(conn: Any, spec: str, kwargs: Mapping[str, Any], workdir: str,
     """Child process: enter the sandbox, then serve the policy like PolicyProcess's child does."""
     from benchmark.policies import process
 
+    _preload_codecs()
     enter_sandbox(Path(workdir), limits, uid, hide)
     process._serve(conn, spec, kwargs)
 
 
+def _preload_codecs() -> None:
+    # getaddrinfo encodes host names with the idna codec, imported lazily on first use; once the sandbox has
+    # switched uid and remounted the interpreter's prefix that import can fail (seen on a clean CI clone), and a
+    # policy's socket call would die with "unknown encoding: idna" instead of meeting the missing network.
+    import encodings.idna  # noqa: F401
+    import socket  # noqa: F401
+
+
 def _probe_main(conn: Any, workdir: str, limits: SandboxLimits, uid: int | None, hide: tuple[str, ...]) -> None:
+    _preload_codecs()
     report = enter_sandbox(Path(workdir), limits, uid, hide)
     import socket
 
