@@ -236,11 +236,24 @@ def _sandbox_main(conn: Any, spec: str, kwargs: Mapping[str, Any], workdir: str,
 
 
 def _preload_codecs() -> None:
-    # getaddrinfo encodes host names with the idna codec, imported lazily on first use; once the sandbox has
-    # switched uid and remounted the interpreter's prefix that import can fail (seen on a clean CI clone), and a
-    # policy's socket call would die with "unknown encoding: idna" instead of meeting the missing network.
+    # Imports after the sandbox has switched uid and remounted the interpreter's prefix fail intermittently on a
+    # clean CI clone ("unknown encoding: idna", "No module named 'glob'"; root cause not found yet). What policies
+    # commonly need is therefore imported before entering: the codecs getaddrinfo uses, the stdlib modules torch
+    # imports lazily, numpy, torch and our own policy code. The submission's own modules still load inside.
     import encodings.idna  # noqa: F401
+    import glob  # noqa: F401
     import socket  # noqa: F401
+
+    import numpy  # noqa: F401
+
+    import benchmark.observations
+
+    try:
+        import torch  # noqa: F401
+
+        import benchmark.agents.policy  # noqa: F401
+    except ImportError:  # pragma: no cover - torch is a dependency
+        pass
 
 
 def _probe_main(conn: Any, workdir: str, limits: SandboxLimits, uid: int | None, hide: tuple[str, ...]) -> None:
