@@ -46,7 +46,7 @@ def plot_sr_vs_ss_local(points: pd.DataFrame, colour_by: str, path: Path, x: str
     fig, ax = plt.subplots(figsize=(5.5, 4))
     cmap = plt.get_cmap("tab20")
     for i, (key, part) in enumerate(points.groupby(colour_by, sort=True)):
-        err = np.vstack([part["sr"] - part["sr_low"], part["sr_high"] - part["sr"]])
+        err = _interval_err(part)
         ax.errorbar(part[x], part["sr"], yerr=err, fmt="o", ms=5, capsize=2, color=cmap(i % 20), label=str(key))
     ax.set_xlabel(x)
     ax.set_ylabel("success rate")
@@ -117,13 +117,18 @@ def plot_predictor_comparison(comparison: pd.DataFrame, path: Path) -> Path:
     return _save(fig, path)
 
 
+def _interval_err(frame: pd.DataFrame) -> np.ndarray:
+    """(2, N) error-bar lengths of an SR interval, clipped at 0: a Wilson bound can sit a rounding error on the
+    wrong side of its estimate (SR = 0 or 1), which matplotlib refuses."""
+    return np.clip(np.vstack([frame["sr"] - frame["sr_low"], frame["sr_high"] - frame["sr"]]), 0.0, None)
+
+
 def plot_ranking(ranking: pd.DataFrame, path: Path) -> Path:
     """Scenes from easiest to hardest: SR with Wilson interval, coloured by tier."""
     fig, ax = plt.subplots(figsize=(6, 3.6))
     colours = {"easy": "tab:green", "medium": "tab:orange", "hard": "tab:red"}
     x = np.arange(len(ranking))
-    # Clipped at 0: an interval bound can sit a rounding error on the wrong side of its estimate (SR = 1).
-    err = np.clip(np.vstack([ranking["sr"] - ranking["sr_low"], ranking["sr_high"] - ranking["sr"]]), 0.0, None)
+    err = _interval_err(ranking)
     ax.bar(x, ranking["sr"], yerr=err, capsize=3, color=[colours.get(t, "tab:blue") for t in ranking["tier"]])
     ax.set_xticks(x, ranking["scene"].astype(str))
     ax.set_ylabel("pooled success rate")

@@ -60,3 +60,13 @@ def test_report_tables_are_reproducible_for_a_seed() -> None:
     assert set(a["comparison"]["predictor"]) >= {"ss_local", "ss_global", "l1", "l2", "tortuosity",
                                                  "ss_local+tortuosity"}  # fmt: skip
     assert a["ranking"]["rank"].tolist() == list(range(1, 7))
+
+
+def test_interval_bounds_a_rounding_error_past_their_estimate_still_plot(tmp_path) -> None:
+    from metrics import plots
+
+    points = pd.DataFrame({"policy": ["p", "p"], "scene": ["a", "b"], "ss_local": [0.0, -0.1], "sr": [1.0, 0.0],
+                           "sr_low": [0.7, 0.0], "sr_high": [1.0 - 1e-16, 0.3]})  # fmt: skip
+    path = plots.plot_sr_vs_ss_local(points, "policy", tmp_path / "p.png")
+    assert path.stat().st_size > 1000
+    assert (plots._interval_err(points) >= 0).all()
