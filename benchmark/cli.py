@@ -24,6 +24,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         scenes=tuple(args.scenes.split(",")) if args.scenes else None,
         episodes=args.episodes,
         workers=args.workers,
+        slots=args.slots,
         backend=args.backend,
         ray_address=args.ray_address,
         mcap=not args.no_mcap,
@@ -67,7 +68,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     r.add_argument("--policy-kwargs", default=None, help="JSON object of policy factory arguments")
     r.add_argument("--out", required=True, help="run folder")
-    r.add_argument("--workers", type=int, default=1)
+    r.add_argument("--workers", type=int, default=1, help="worker processes (local) or parallel Ray tasks")
+    r.add_argument(
+        "--slots", type=int, default=8, help="episodes per local worker in lock-step, one policy round trip per step"
+    )
     r.add_argument("--backend", choices=("local", "ray"), default="local")
     r.add_argument("--ray-address", default=None, help="existing Ray cluster (default: start a local one)")
     r.add_argument("--no-mcap", action="store_true", help="do not log episodes to MCAP")

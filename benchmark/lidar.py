@@ -1,4 +1,5 @@
-"""2D LiDAR by PyBullet's ``rayTestBatch``: numpy arrays in and out, no per-beam Python loop."""
+"""2D LiDAR: exact 2D ray casting against the scene (:mod:`benchmark.raycast`, the default) or PyBullet's
+``rayTestBatch``; numpy arrays in and out, no per-beam Python loop."""
 
 from __future__ import annotations
 
@@ -10,8 +11,14 @@ import numpy as np
 import pybullet
 
 from benchmark.errors import WorldError
+from benchmark.raycast import SceneRaycaster
+from scenegen.scene import Scene
 
-__all__ = ["Lidar", "LidarConfig"]
+__all__ = ["LIDAR_BACKENDS", "Lidar", "LidarConfig"]
+
+LIDAR_BACKENDS = ("geometry", "pybullet")
+"""``geometry``: exact 2D rays against the scene's obstacles (:class:`~benchmark.raycast.SceneRaycaster`, several
+times faster); ``pybullet``: ``rayTestBatch`` in the world's client (the reference the geometry is tested against)."""
 
 
 @dataclass(frozen=True)
@@ -25,12 +32,17 @@ class LidarConfig:
         range_max: Maximum range, m; a beam with no return reports ``range_max``.
         noise_std: Standard deviation of Gaussian range noise, m (0 = noiseless); drawn from the world's
             seeded generator and clipped to [0, range_max].
+        backend: How rays are cast, one of :data:`LIDAR_BACKENDS`. They agree to ~1e-7 m on most beams; PyBullet
+            may stop up to its 1 mm collision margin short of a surface (1 mm / cos(incidence) in range), sees
+            polygons as convex hulls grown by that margin, and differs on beams grazing a corner or a circle
+            (see :mod:`benchmark.raycast`). Noise is drawn alike in both.
     """
 
     beams: int = 360
     fov_deg: float = 360.0
     range_max: float = 3.5
     noise_std: float = 0.0
+    backend: str = "geometry"
 
     def __post_init__(self) -> None:
         if not (isinstance(self.beams, int) and 1 <= self.beams <= 16384):
@@ -41,6 +53,8 @@ class LidarConfig:
             raise WorldError(f"LiDAR range_max {self.range_max!r} must be positive (metres)")
         if not self.noise_std >= 0:
             raise WorldError(f"LiDAR noise_std {self.noise_std!r} must be >= 0 (metres)")
+        if self.backend not in LIDAR_BACKENDS:
+            raise WorldError(f"LiDAR backend {self.backend!r} is unknown; use one of {', '.join(LIDAR_BACKENDS)}")
 
     def angles(self) -> np.ndarray:
         """(beams,) float32 beam angles, rad, counter-clockwise from forward."""
@@ -56,23 +70,52 @@ class LidarConfig:
 
 
 class Lidar:
-    """Casts a LiDAR's rays in one PyBullet client.
+    """Casts a LiDAR's rays, by exact 2D geometry against ``scene`` or by ``rayTestBatch`` in PyBullet ``client``.
 
-    Rays start ``start_offset`` m from the scan centre (0: at the centre; the world keeps its robot out of the
-    rays' collision mask) and the range reported is measured from the centre.
+    Rays start ``start_offset`` m from the scan centre (0: at the centre; the world keeps its robot and the floor
+    out of the rays' collision mask, and the geometry backend never sees them) and the range reported is measured
+    from the centre. The ``geometry`` backend needs ``scene``, the scene loaded into ``client``.
     """
 
-    def __init__(self, config: LidarConfig, client: int, start_offset: float = 0.0) -> None:
+    def __init__(self, config: LidarConfig, client: int, start_offset: float = 0.0, scene: Scene | None = None) -> None:
+        if config.backend == "geometry" and scene is None:
+            raise WorldError("the geometry LiDAR backend needs the scene: Lidar(config, client, scene=scene)")
         self.config = config
         self.angles = config.angles()
+        self.scene = scene
         self._client = client
         self._offset = float(start_offset)
         self._cos = np.cos(self.angles.astype(np.float64))
         self._sin = np.sin(self.angles.astype(np.float64))
         self._fraction = itemgetter(2)
+        self._raycasters: dict[float, SceneRaycaster] = {}
+
+    def raycaster(self, z: float) -> SceneRaycaster:
+        """The scene's obstacles as seen at height z m (built once per height)."""
+        if self.scene is None:
+            raise WorldError("this LiDAR was built without its scene; pass scene= to use the geometry backend")
+        found = self._raycasters.get(z)
+        if found is None:
+            found = self._raycasters[z] = SceneRaycaster(self.scene, z)
+        return found
 
     def scan(self, x: float, y: float, yaw: float, z: float, rng: np.random.Generator | None = None) -> np.ndarray:
         """Ranges from a pose (x, y m; yaw rad) at height z m: (beams,) float32, metres."""
+        if self.config.backend == "geometry":
+            ranges = self.raycaster(z).cast(
+                x, y, self._cos, self._sin, self.config.range_max, yaw=yaw, t_min=self._offset
+            )
+            hit = ranges < self.config.range_max
+        else:
+            ranges, hit = self._pybullet_ranges(x, y, yaw, z)
+        if self.config.noise_std > 0 and rng is not None:
+            # Beams without a return keep reporting range_max: noise models the range of a real echo.
+            noisy = np.clip(ranges + rng.normal(0.0, self.config.noise_std, ranges.shape), 0.0, self.config.range_max)
+            ranges = np.where(hit, noisy, ranges)
+        return ranges.astype(np.float32)
+
+    def _pybullet_ranges(self, x: float, y: float, yaw: float, z: float) -> tuple[np.ndarray, np.ndarray]:
+        """(ranges m, hit?) of ``rayTestBatch``, both (beams,)."""
         c, s = math.cos(yaw), math.sin(yaw)
         dx = c * self._cos - s * self._sin
         dy = s * self._cos + c * self._sin
@@ -84,9 +127,4 @@ class Lidar:
         end[:, 1] += reach * dy
         hits = pybullet.rayTestBatch(start, end, numThreads=1, physicsClientId=self._client)
         fraction = np.fromiter(map(self._fraction, hits), dtype=np.float64, count=len(hits))
-        ranges = self._offset + fraction * reach
-        if self.config.noise_std > 0 and rng is not None:
-            # Beams without a return keep reporting range_max: noise models the range of a real echo.
-            noisy = np.clip(ranges + rng.normal(0.0, self.config.noise_std, ranges.shape), 0.0, self.config.range_max)
-            ranges = np.where(fraction < 1.0, noisy, ranges)
-        return ranges.astype(np.float32)
+        return self._offset + fraction * reach, fraction < 1.0

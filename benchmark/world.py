@@ -118,7 +118,7 @@ class World:
         except pybullet.error as err:
             self.close()
             raise WorldError(f"PyBullet could not load scene {scene_dir} ({err}); re-export the scene") from None
-        self.lidar = Lidar(self.lidar_config, self.client)
+        self.lidar = Lidar(self.lidar_config, self.client, scene=self.scene)
         self.pose = (0.0, 0.0, 0.0)
         self.velocity = (0.0, 0.0)
         self.time = 0.0

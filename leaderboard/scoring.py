@@ -26,6 +26,7 @@ from typing import Any
 
 from benchmark import runner
 from benchmark.policies.process import PolicyFailure
+from benchmark.worker import run_lane
 from leaderboard.errors import EvaluationFailed
 from leaderboard.protocol import SECRET_ENV, SECRET_FILE_ENV, Protocol, get_protocol, secret_fingerprint
 from leaderboard.sandbox import SandboxedPolicy, SandboxLimits, probe_sandbox
@@ -35,6 +36,9 @@ from metrics.errors import ScenebenchError
 from metrics.leaderboard_scores import aggregate, collision_rate, nanmean, success_rate
 from metrics.similarity import ss_global
 from scenegen.suites import Suite
+
+LANE_SLOTS = 8
+"""Episodes evaluated at once against one sandboxed policy process (:func:`benchmark.worker.run_lane`)."""
 
 __all__ = ["evaluate_submission", "scene_similarities"]
 
@@ -75,10 +79,10 @@ def _scene_rows(rows: list[dict[str, Any]], tiers: dict[str, str], ss: dict[str,
 def _run_episodes(policy: SandboxedPolicy, tasks: list[runner.EpisodeTask], deadline: float) -> list[dict[str, Any]]:
     rows = []
     try:
-        for task in tasks:
-            row = runner.run_episode(task, policy=policy)
+        # Lock-step lanes: one sandbox round trip serves LANE_SLOTS episodes (rows as run_episode gives them).
+        for row in run_lane(tasks, LANE_SLOTS, policy=policy):
             if row["outcome"] == "error":
-                raise EvaluationFailed(f"episode {task.scene}/{task.episode}: {row['error']}")
+                raise EvaluationFailed(f"episode {row['scene']}/{row['episode']}: {row['error']}")
             rows.append(row)
             if time.monotonic() > deadline:
                 raise EvaluationFailed("the evaluation exceeded the protocol's wall-clock limit")

@@ -1,8 +1,9 @@
 """Simulator throughput: env steps/s (360 beams, local-map observation) with MCAP logging off and on, beside the
-raw ``rayTestBatch`` scan rate of the same scene, all measured in this run on one core.
+raw ``rayTestBatch`` scan rate of the same scene and the per-scan time of both LiDAR backends (``geometry``, the
+default, and ``pybullet``) side by side, all measured in this run on one core.
 
 Prints one JSON line. Targets (issue 4): env step >= 0.75x the raw scan rate without logging; logging costs
-<= 15% more.
+<= 15% more. The geometry backend should take <= 120 us per 360-beam scan of scene a.
 
     .venv/bin/python perf/sim.py [--steps 3000] [--scene a]
 """
@@ -25,6 +26,7 @@ import numpy as np
 import pybullet
 
 from benchmark.env import NavEnv
+from benchmark.lidar import LIDAR_BACKENDS, Lidar, LidarConfig
 
 
 def raw_scan_rate(env: NavEnv, scans: int) -> float:
@@ -44,6 +46,23 @@ def raw_scan_rate(env: NavEnv, scans: int) -> float:
         origin, end = batches[i % len(batches)]
         pybullet.rayTestBatch(origin, end, numThreads=1, physicsClientId=world.client)
     return scans / (time.perf_counter() - begin)
+
+
+def scan_us(env: NavEnv, scans: int) -> dict[str, float]:
+    """Microseconds per ``Lidar.scan`` (360 beams, noiseless) of each backend, alternating backends pose by pose
+    over the episode starts so that both see the same poses and the same machine load."""
+    world = env.world
+    lidars = {b: Lidar(LidarConfig(backend=b), world.client, scene=world.scene) for b in LIDAR_BACKENDS}
+    starts = [e.start for e in env.fixed_episodes[:20]]
+    z = world.robot.lidar_height
+    spent = dict.fromkeys(lidars, 0.0)
+    for i in range(scans):
+        x, y, yaw = starts[i % len(starts)]
+        for backend, lidar in lidars.items():
+            begin = time.perf_counter()
+            lidar.scan(x, y, yaw, z)
+            spent[backend] += time.perf_counter() - begin
+    return {b: spent[b] / scans * 1e6 for b in lidars}
 
 
 EPISODES: list[int] = []
@@ -87,9 +106,12 @@ def main() -> None:
         )
         env_rate(plain, 200)  # warm-up
         rows = {"raw": [], "off": [], "on": []}
-        # Interleave short rounds so load changes on a shared machine hit all three alike.
+        scan_rows: dict[str, list[float]] = {b: [] for b in LIDAR_BACKENDS}
+        # Interleave short rounds so load changes on a shared machine hit all of them alike.
         for _ in range(args.rounds):
             rows["raw"].append(raw_scan_rate(plain, args.steps // args.rounds))
+            for backend, us in scan_us(plain, args.steps // args.rounds).items():
+                scan_rows[backend].append(us)
             rows["off"].append(env_rate(plain, args.steps // args.rounds))
             rows["on"].append(env_rate(logged, args.steps // args.rounds))
         plain.close()
@@ -97,6 +119,7 @@ def main() -> None:
         logs = list(Path(tmp).glob("*.mcap"))
         total_bytes = sum(p.stat().st_size for p in logs)
     raw, off, on = (float(np.median(v)) for v in rows.values())
+    geometry_us, pybullet_us = (float(np.median(scan_rows[b])) for b in ("geometry", "pybullet"))
     print(
         json.dumps(
             {
@@ -109,11 +132,15 @@ def main() -> None:
                 "env_steps_per_s_log_on": round(on, 1),
                 "env_over_raw": round(off / raw, 3),
                 "logging_cost": round(off / on - 1.0, 3),
+                "lidar_backend": plain.world.lidar_config.backend,
+                "scan_us_geometry": round(geometry_us, 1),
+                "scan_us_pybullet": round(pybullet_us, 1),
+                "scan_pybullet_over_geometry": round(pybullet_us / geometry_us, 2),
                 "log_map_every": args.log_map_every,
                 "mean_episode_steps": round(2 * args.steps / max(len(EPISODES), 1)),
                 # Every round replays the same episodes into the same files, so the files hold one round's steps.
-        "mcap_bytes_per_1000_steps": round(total_bytes / (args.steps // args.rounds) * 1000),
-                "targets": {"env_over_raw": 0.75, "logging_cost": 0.15},
+                "mcap_bytes_per_1000_steps": round(total_bytes / (args.steps // args.rounds) * 1000),
+                "targets": {"env_over_raw": 0.75, "logging_cost": 0.15, "scan_us_geometry": 120},
             }
         )
     )

@@ -1,9 +1,9 @@
 """URDF export for PyBullet: one static link whose collision and visual elements are the obstacles.
 
 Boxes and walls become ``<box>`` primitives and cylinders and posts ``<cylinder>`` primitives (exact in Bullet,
-and no files to ship). Polygons are extruded with trimesh into binary STL meshes under ``meshes/``; the link is
-marked ``concave="yes"`` so PyBullet keeps a static triangle mesh instead of a convex hull, which keeps
-non-convex polygons exact.
+and no files to ship). Polygons are extruded with trimesh into binary STL meshes under ``meshes/``; their
+``<collision>`` elements are marked ``concave="yes"`` (PyBullet reads the attribute there, not on ``<link>``) so
+PyBullet keeps a static triangle mesh instead of a convex hull, which keeps non-convex polygons exact.
 """
 
 from __future__ import annotations
@@ -63,10 +63,12 @@ def scene_urdf(scene: Scene, mesh_dir: str = "meshes") -> tuple[str, dict[str, b
             meshes[name] = trimesh.exchange.stl.export_stl(polygon_mesh(obstacle))
             origin = '<origin xyz="0 0 0" rpy="0 0 0"/>'
             geometry = f'<mesh filename="{name}" scale="1 1 1"/>'
+        concave = ' concave="yes"' if obstacle.kind == "polygon" else ""
         elements.append(
             f'    <visual name="{obstacle.kind}_{i:03d}">{origin}<geometry>{geometry}</geometry>'
             f'<material name="{obstacle.kind}"/></visual>\n'
-            f'    <collision name="{obstacle.kind}_{i:03d}">{origin}<geometry>{geometry}</geometry></collision>\n'
+            f'    <collision name="{obstacle.kind}_{i:03d}"{concave}>{origin}<geometry>{geometry}</geometry>'
+            "</collision>\n"
         )
     materials = "".join(
         f'  <material name="{kind}"><color rgba="{rgba}"/></material>\n' for kind, rgba in _COLORS.items()
@@ -75,7 +77,7 @@ def scene_urdf(scene: Scene, mesh_dir: str = "meshes") -> tuple[str, dict[str, b
         '<?xml version="1.0"?>\n'
         f"<!-- scenebench scene {scene.id} ({scene.family}, seed {scene.seed}, hash {scene.content_hash}) -->\n"
         f'<robot name="scene_{scene.id}">\n{materials}'
-        '  <link name="obstacles" concave="yes">\n'
+        '  <link name="obstacles">\n'
         '    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>\n'
         f"{''.join(elements)}"
         "  </link>\n</robot>\n"

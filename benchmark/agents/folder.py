@@ -24,8 +24,11 @@ CURVE_FIELDS = ("episode", "steps", "total_steps", "return", "outcome", "rolling
 """Columns of ``curve.csv``: episode index, its steps, env steps so far, its return, its outcome, the success
 rate over the last ``rolling_window`` episodes, epsilon (DQN) or noise std (TD3) at its end, mean TD loss of
 its updates (empty before learning starts)."""
-BUDGET_FIELDS = ("total_steps", "episodes", "checkpoint_every", "device", "torch_threads")
-"""Config fields a ``--resume`` may change (the budget and where it runs); any other change is an error."""
+BUDGET_FIELDS = ("total_steps", "episodes", "checkpoint_every", "device", "torch_threads", "max_steps")
+"""Config fields a ``--resume`` may change: the budget, where it runs, and the training episodes' step limit
+T_max (lengthening it mid-run is a common way to start short and finish at the paper's limit). Any other change
+is an error. Each resume that changes one is appended to ``config.json``'s ``resumes`` list with the env step it
+took effect at, so the folder says how the agent was really trained."""
 
 
 def _git_commit() -> str:
@@ -55,7 +58,9 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
     """
     out = Path(out)
     latest = out / "checkpoints" / "latest.pt"
+    resumes: list[dict[str, Any]] = []
     if resume and latest.exists():
+        old_meta = json.loads((out / "config.json").read_text())
         old = config_to_dict(load_config(out))
         new = config_to_dict(config)
         changed = sorted(k for k in new if k not in BUDGET_FIELDS and old.get(k) != new[k])
@@ -64,10 +69,17 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
                 f"--resume with a different config: {[(k, old.get(k), new[k]) for k in changed]}; "
                 f"only {list(BUDGET_FIELDS)} may change"
             )
+        resumes = list(old_meta.get("resumes", []))
+        changes = {k: [old.get(k), new[k]] for k in sorted(new) if old.get(k) != new[k]}
+        if changes:
+            step = int(torch.load(latest, weights_only=False, map_location="cpu")["global_step"])
+            resumes.append({"global_step": step, "changed": changes, "git_commit": _git_commit()})
     elif (out / "config.json").exists() and not resume:
         raise AgentConfigError(f"{str(out)!r} already holds an agent; pass --resume or choose another --out")
     (out / "checkpoints").mkdir(parents=True, exist_ok=True)
     meta = {"config": config_to_dict(config), "git_commit": _git_commit(), "package_version": package_version()}
+    if resumes:
+        meta["resumes"] = resumes
     (out / "config.json").write_text(json.dumps(meta, indent=2) + "\n")
     return resume and latest.exists()
 

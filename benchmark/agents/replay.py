@@ -118,15 +118,21 @@ class ReplayBuffer:
         tmp.replace(path)
 
     def load(self, path: Path) -> None:
-        """Restores what :meth:`save` wrote (into a buffer of at least that size)."""
+        """Restores what :meth:`save` wrote (into a buffer of at least that size).
+
+        Loading a full ring into a larger buffer (a resume with a bigger step budget) unrolls it oldest-first, so
+        new transitions go to the free slots instead of overwriting the newest ones.
+        """
         with np.load(path) as data:
-            n = int(data["size"])
+            n, pos = int(data["size"]), int(data["pos"])
             if n > self.capacity:
                 raise AgentConfigError(f"saved replay buffer holds {n} transitions, more than capacity {self.capacity}")
+            grows = 0 < n < self.capacity
+            order = (np.arange(n) + pos) % n if grows else slice(None)
             for key in self.obs:
-                self.obs[key].data[:n] = data[f"obs/{key}"]
-                self.next_obs[key].data[:n] = data[f"next_obs/{key}"]
-            self.actions[:n] = data["actions"]
-            self.rewards[:n] = data["rewards"]
-            self.discounts[:n] = data["discounts"]
-            self.pos, self.size = int(data["pos"]) % self.capacity, n
+                self.obs[key].data[:n] = data[f"obs/{key}"][order]
+                self.next_obs[key].data[:n] = data[f"next_obs/{key}"][order]
+            self.actions[:n] = data["actions"][order]
+            self.rewards[:n] = data["rewards"][order]
+            self.discounts[:n] = data["discounts"][order]
+            self.pos, self.size = (n if grows else pos % self.capacity), n

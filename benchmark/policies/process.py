@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import multiprocessing
 import traceback
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -18,11 +18,21 @@ import numpy as np
 from benchmark.errors import BenchmarkError
 from benchmark.policies.base import EpisodeInfo, ObservationSpec
 
-__all__ = ["InProcessPolicy", "PolicyFailure", "PolicyProcess", "check_action"]
+__all__ = ["InProcessPolicy", "PolicyFailure", "PolicyProcess", "SlotFailure", "check_action"]
 
 
 class PolicyFailure(BenchmarkError):
     """The policy raised, hung, died or returned a bad action; the message says which."""
+
+
+class SlotFailure(PolicyFailure):
+    """A multi-slot ``act`` lost its child process: ``slot`` hung or died; ``answers`` holds what the slots before
+    it returned (the instances that gave them died with the process)."""
+
+    def __init__(self, slot: int, answers: list[Any], message: str) -> None:
+        super().__init__(message)
+        self.slot = slot
+        self.answers = answers
 
 
 def check_action(action: Any) -> tuple[float, float]:
@@ -45,15 +55,47 @@ def _describe(err: BaseException) -> str:
 
 
 def _serve(conn: Connection, spec: str, kwargs: Mapping[str, Any]) -> None:
-    """Child process: build the policy, then answer reset/act requests until told to stop."""
+    """Child process: build the policy, then answer requests until told to stop.
+
+    One child can serve several episodes at once, each in a *slot* with its own policy instance (built on first
+    use): ``reset``/``act`` address slot 0; ``reset_slot (slot, episode)``, ``renew slot`` (a fresh instance after
+    a failure) and ``act_slots [(slot, obs), ...]`` the others. ``act_slots`` answers one message per slot, in
+    order, so a parent that times out knows which slot hung.
+    """
     from benchmark.policies import load_policy  # imported here: the child starts from a fresh interpreter
 
     try:
-        policy = load_policy(spec, **dict(kwargs))
+        policies = {0: load_policy(spec, **dict(kwargs))}
     except BaseException as err:
         conn.send(("error", _describe(err)))
         return
-    conn.send(("ready", policy.observation))
+    conn.send(("ready", policies[0].observation))
+
+    def instance(slot: int) -> Any:
+        if slot not in policies:
+            policies[slot] = load_policy(spec, **dict(kwargs))
+        return policies[slot]
+
+    def answer(call: Any, *args: Any) -> None:
+        try:
+            result = call(*args)
+        except BaseException as err:
+            conn.send(("error", _describe(err)))
+        else:
+            conn.send(("ok", result))
+
+    def reset(slot: int, episode: Any) -> None:
+        method = getattr(instance(slot), "reset", None)
+        if callable(method):
+            method(episode)
+
+    def renew(slot: int) -> None:
+        policies.pop(slot, None)
+
+    def act(slot: int, obs: Any) -> tuple[float, ...] | None:
+        result = instance(slot).act(obs)
+        return tuple(np.asarray(result, dtype=np.float64).ravel().tolist()) if result is not None else None
+
     while True:
         try:
             command, payload = conn.recv()
@@ -61,17 +103,17 @@ def _serve(conn: Connection, spec: str, kwargs: Mapping[str, Any]) -> None:
             return
         if command == "stop":
             return
-        try:
-            if command == "reset":
-                reset = getattr(policy, "reset", None)
-                result = reset(payload) if callable(reset) else None
-            else:
-                result = policy.act(payload)
-                result = tuple(np.asarray(result, dtype=np.float64).ravel().tolist()) if result is not None else None
-        except BaseException as err:
-            conn.send(("error", _describe(err)))
-            continue
-        conn.send(("ok", result))
+        if command == "reset":
+            answer(reset, 0, payload)
+        elif command == "reset_slot":
+            answer(reset, *payload)
+        elif command == "renew":
+            answer(renew, payload)
+        elif command == "act_slots":
+            for slot, obs in payload:
+                answer(act, slot, obs)
+        else:
+            answer(act, 0, payload)
 
 
 class PolicyProcess:
@@ -147,9 +189,52 @@ class PolicyProcess:
         """Calls the policy's ``reset(episode)`` when it has one."""
         self._call("reset", episode, self.start_timeout)
 
+    def reset_slot(self, slot: int, episode: EpisodeInfo) -> None:
+        """``reset(episode)`` of the policy instance in ``slot`` (built on first use, like slot 0 at start)."""
+        self._call("reset_slot", (slot, episode), self.start_timeout)
+
+    def renew(self, slot: int) -> None:
+        """Drops the instance in ``slot``, so its next episode starts from a freshly built policy."""
+        self._call("renew", slot, self.start_timeout)
+
+    def act_slots(self, requests: Sequence[tuple[int, Any]]) -> list[tuple[float, float] | PolicyFailure]:
+        """One ``act`` per ``(slot, observation)`` in a single round trip; each answer is ``(v, w)`` or the
+        PolicyFailure of that slot alone (it raised or returned a bad action).
+
+        Raises:
+            SlotFailure: the child hung past ``step_timeout`` on one slot's act, or died; it has been killed,
+                and the exception says which slot and what the slots before it answered.
+        """
+        if self._conn is None:
+            raise SlotFailure(requests[0][0] if requests else 0, [], f"policy {self.spec!r} process is not running")
+        try:
+            self._conn.send(("act_slots", list(requests)))
+        except (BrokenPipeError, OSError):
+            self._kill()
+            message = f"policy {self.spec!r} process is gone (exit code {self._exitcode()})"
+            raise SlotFailure(requests[0][0], [], message) from None
+        answers: list[tuple[float, float] | PolicyFailure] = []
+        for slot, _ in requests:
+            try:
+                status, result = self._receive(self.step_timeout, "act")
+            except PolicyFailure as err:
+                raise SlotFailure(slot, answers, str(err)) from None
+            if status == "error":
+                answers.append(PolicyFailure(f"policy {self.spec!r} raised in act: {result}"))
+                continue
+            try:
+                answers.append(check_action(result))
+            except PolicyFailure as err:
+                answers.append(err)
+        return answers
+
     def act(self, observation: Any) -> tuple[float, float]:
         """(v, w) for an observation; PolicyFailure on an exception, a timeout, a dead child or a bad action."""
         return check_action(self._call("act", observation, self.step_timeout))
+
+    def alive(self) -> bool:
+        """True while the child process runs."""
+        return self._proc is not None and self._proc.is_alive()
 
     def _exitcode(self) -> int | None:
         return self._proc.exitcode if self._proc is not None else None
@@ -180,34 +265,69 @@ class InProcessPolicy:
     """The same interface without isolation (``--in-process``): faster, but a hang cannot be interrupted."""
 
     def __init__(self, spec: str, kwargs: Mapping[str, Any] | None = None) -> None:
-        from benchmark.policies import load_policy
-
         self.spec = spec
         self.kwargs = dict(kwargs or {})
-        self.policy = load_policy(spec, **self.kwargs)
-        self.observation: ObservationSpec = self.policy.observation
+        self._slots: dict[int, Any] = {}
+        self.observation: ObservationSpec = self._instance(0).observation
+
+    @property
+    def policy(self) -> Any:
+        """The policy instance of slot 0."""
+        return self._instance(0)
+
+    def _instance(self, slot: int) -> Any:
+        from benchmark.policies import load_policy
+
+        if slot not in self._slots:
+            self._slots[slot] = load_policy(self.spec, **self.kwargs)
+        return self._slots[slot]
 
     def restart(self) -> None:
-        """Rebuilds the policy from its factory."""
-        self.__init__(self.spec, self.kwargs)  # type: ignore[misc]
+        """Rebuilds the policy from its factory (every slot)."""
+        self._slots.clear()
+        self._instance(0)
 
-    def reset(self, episode: EpisodeInfo) -> None:
-        reset = getattr(self.policy, "reset", None)
+    def alive(self) -> bool:
+        """Always True: there is no process to lose."""
+        return True
+
+    def renew(self, slot: int) -> None:
+        """Drops the instance in ``slot``; its next use builds a fresh one."""
+        self._slots.pop(slot, None)
+
+    def reset_slot(self, slot: int, episode: EpisodeInfo) -> None:
+        reset = getattr(self._instance(slot), "reset", None)
         if callable(reset):
             try:
                 reset(episode)
             except Exception as err:
                 raise PolicyFailure(f"policy {self.spec!r} raised in reset: {_describe(err)}") from None
 
-    def act(self, observation: Any) -> tuple[float, float]:
+    def reset(self, episode: EpisodeInfo) -> None:
+        self.reset_slot(0, episode)
+
+    def _act(self, slot: int, observation: Any) -> tuple[float, float]:
         try:
-            result = self.policy.act(observation)
+            result = self._instance(slot).act(observation)
         except Exception as err:
             raise PolicyFailure(f"policy {self.spec!r} raised in act: {_describe(err)}") from None
         return check_action(result)
 
+    def act(self, observation: Any) -> tuple[float, float]:
+        return self._act(0, observation)
+
+    def act_slots(self, requests: Sequence[tuple[int, Any]]) -> list[tuple[float, float] | PolicyFailure]:
+        """Like :meth:`PolicyProcess.act_slots` (never raises SlotFailure: nothing here can hang-and-recover)."""
+        answers: list[tuple[float, float] | PolicyFailure] = []
+        for slot, observation in requests:
+            try:
+                answers.append(self._act(slot, observation))
+            except PolicyFailure as err:
+                answers.append(err)
+        return answers
+
     def close(self) -> None:
-        pass
+        self._slots.clear()
 
 
 def clip_action(v: float, w: float, v_max: float, w_max: float) -> tuple[float, float]:

@@ -3,27 +3,33 @@
 from __future__ import annotations
 
 import math
+import os
 import time
 
 from benchmark.policies.base import ObservationSpec
 
 
 class Scripted:
-    """``forward``: full speed ahead; ``goal``: turn to the goal and drive; ``raise``/``hang``/``nan``/``shape``:
-    misbehave from the 4th step on."""
+    """``forward``: full speed ahead; ``goal``: turn to the goal and drive; ``raise``/``hang``/``nan``/``shape``/
+    ``die``: misbehave from the 4th step on (only in episode ``bad_episode`` when given, else drive to the goal)."""
 
     observation = ObservationSpec("scan")
 
-    def __init__(self, mode: str = "goal") -> None:
+    def __init__(self, mode: str = "goal", bad_episode: int | None = None) -> None:
         self.mode = mode
+        self.bad_episode = bad_episode
         self.steps = 0
+        self.episode = -1
 
     def reset(self, episode) -> None:
         self.steps = 0
+        self.episode = episode.episode
 
     def act(self, obs):
         self.steps += 1
-        if self.steps > 3:
+        if self.steps > 3 and self.bad_episode in (None, self.episode):
+            if self.mode == "die":
+                os._exit(3)
             if self.mode == "raise":
                 raise RuntimeError("policy exploded")
             if self.mode == "hang":
@@ -38,5 +44,5 @@ class Scripted:
         return (0.25 if abs(alpha) < 0.3 else 0.0, max(-1.0, min(1.0, 2.0 * float(alpha))))
 
 
-def make_policy(mode: str = "goal") -> Scripted:
-    return Scripted(mode)
+def make_policy(mode: str = "goal", bad_episode: int | None = None) -> Scripted:
+    return Scripted(mode, bad_episode)

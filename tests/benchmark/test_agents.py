@@ -151,6 +151,34 @@ def test_replay_buffer_returns_bit_packed_maps_exactly():
     assert got["actions"].tolist() == [2] * 4 and np.allclose(got["discounts"], 0.99)
 
 
+def test_a_full_replay_ring_loaded_into_a_bigger_buffer_keeps_every_transition_oldest_first(tmp_path):
+    space = get_observation("sparse").space()
+    small = ReplayBuffer(5, space, (), np.int64)
+    for i in range(7):  # wraps: holds transitions 2..6, the oldest (2) at index 2
+        small.add(np.full(space.shape, i, np.float32), i % 3, float(i), 0.99, np.full(space.shape, i, np.float32))
+    small.save(tmp_path / "r.npz")
+    big = ReplayBuffer(8, space, (), np.int64)
+    big.load(tmp_path / "r.npz")
+    assert big.size == 5 and big.rewards[:5].tolist() == [2.0, 3.0, 4.0, 5.0, 6.0]
+    big.add(np.full(space.shape, 7, np.float32), 1, 7.0, 0.99, np.full(space.shape, 7, np.float32))
+    assert big.size == 6 and big.rewards[:6].tolist() == [2.0, 3.0, 4.0, 5.0, 6.0, 7.0]
+    same = ReplayBuffer(5, space, (), np.int64)
+    same.load(tmp_path / "r.npz")  # same capacity: the ring as it was, next write over the oldest
+    assert same.rewards.tolist() == small.rewards.tolist() and same.pos == small.pos == 2
+
+
+def test_resume_may_lengthen_the_episode_limit_and_records_it(room_suite, tmp_path):
+    out = train(room_suite, "dqn", tmp_path / "agent", 300)
+    step = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)["global_step"]
+    train(room_suite, "dqn", out, 500, "--resume", "--max-steps", "200")
+    meta = json.loads((out / "config.json").read_text())
+    assert meta["config"]["max_steps"] == 200 and meta["config"]["total_steps"] == 500
+    assert meta["resumes"] == [
+        {"global_step": step, "changed": {"max_steps": [120, 200], "total_steps": [300, 500]},
+         "git_commit": meta["resumes"][0]["git_commit"]}
+    ]  # fmt: skip
+
+
 def test_visit_grid_counts_the_robot_centre_pixel_with_row_zero_on_top():
     grid = VisitGrid((200, 200))
     grid.add(0.01, 9.99)

@@ -110,6 +110,40 @@ def test_parallel_workers_give_the_same_rows_as_one(room_suite: Path, tmp_path: 
     assert set(one["scene"]) == {"room", "wall"} and len(one) == 8
 
 
+def test_lock_step_slots_give_the_same_rows_as_one_episode_at_a_time(room_suite: Path, tmp_path: Path) -> None:
+    common = {"suite": str(room_suite), "policy": POLICY, "time_limit_s": 30.0, "mcap": False}
+    one = run_table(tmp_path / "one", slots=1, **common)
+    # 3 slots over 4 episodes per scene: slots are reused, and episodes of both scenes share a lane.
+    lanes = run_table(tmp_path / "lanes", slots=3, **common)
+    both = run_table(tmp_path / "both", slots=3, workers=2, **common)
+    pd.testing.assert_frame_equal(one, lanes)
+    pd.testing.assert_frame_equal(one, both)
+
+
+@pytest.mark.parametrize("mode", ["hang", "die", "raise", "nan"])
+def test_one_bad_episode_in_a_lane_leaves_the_others_untouched(room_suite: Path, tmp_path: Path, mode: str):
+    """A hang or death kills the lane's policy process: the other episodes must start over and end exactly as
+    in a run where nothing went wrong; a raise or NaN only renews that slot's instance."""
+    common = {"suite": str(room_suite), "policy": POLICY, "scenes": ("room",), "time_limit_s": 30.0, "mcap": True}
+    good = run_table(tmp_path / "good", slots=1, **common)
+    bad = run_table(
+        tmp_path / "bad", slots=4, step_timeout_s=1.0, policy_kwargs={"mode": mode, "bad_episode": 1}, **common
+    )
+    assert bad.loc[1, "outcome"] == "error"
+    expected = {"hang": "did not answer", "die": "died", "raise": "policy exploded", "nan": "non-finite"}[mode]
+    assert expected in bad.loc[1, "error"]
+    others = [0, 2, 3]
+    columns = [c for c in bad.columns if c not in ("policy",)]
+    pd.testing.assert_frame_equal(good.loc[others, columns], bad.loc[others, columns])
+    from benchmark.log import read_episode
+
+    # The restarted episodes' logs hold one whole episode each (as in the clean run), not the aborted start.
+    for rel in bad.loc[others, "mcap"]:
+        log, reference = read_episode(tmp_path / "bad" / rel), read_episode(tmp_path / "good" / rel)
+        assert log.steps == reference.steps and np.array_equal(log.poses, reference.poses)
+        assert log.outcome["outcome"] == "success"
+
+
 def test_ray_backend_gives_the_same_rows_as_local(room_suite: Path, tmp_path: Path) -> None:
     pytest.importorskip("ray", reason="CI installs the ray extra (make test)")
     local = run_table(tmp_path / "local", suite=str(room_suite), policy=POLICY, time_limit_s=30.0, mcap=False)

@@ -6,7 +6,7 @@
   <material name="cylinder"><color rgba="0.3 0.55 0.8 1"/></material>
   <material name="post"><color rgba="0.85 0.2 0.2 1"/></material>
   <material name="polygon"><color rgba="0.4 0.7 0.4 1"/></material>
-  <link name="obstacles" concave="yes">
+  <link name="obstacles">
     <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
     <visual name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
     <collision name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>

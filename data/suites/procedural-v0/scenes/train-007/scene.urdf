@@ -6,7 +6,7 @@
   <material name="cylinder"><color rgba="0.3 0.55 0.8 1"/></material>
   <material name="post"><color rgba="0.85 0.2 0.2 1"/></material>
   <material name="polygon"><color rgba="0.4 0.7 0.4 1"/></material>
-  <link name="obstacles" concave="yes">
+  <link name="obstacles">
     <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
     <visual name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry><material name="wall"/></visual>
     <collision name="wall_000"><origin xyz="5 0.05 0.25" rpy="0 0 0"/><geometry><box size="10 0.1 0.5"/></geometry></collision>
@@ -21,11 +21,11 @@
     <visual name="wall_005"><origin xyz="8.775174 6.167809 0.25" rpy="0 0 0"/><geometry><box size="2.249652 0.1 0.5"/></geometry><material name="wall"/></visual>
     <collision name="wall_005"><origin xyz="8.775174 6.167809 0.25" rpy="0 0 0"/><geometry><box size="2.249652 0.1 0.5"/></geometry></collision>
     <visual name="polygon_006"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_006.stl" scale="1 1 1"/></geometry><material name="polygon"/></visual>
-    <collision name="polygon_006"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_006.stl" scale="1 1 1"/></geometry></collision>
+    <collision name="polygon_006" concave="yes"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_006.stl" scale="1 1 1"/></geometry></collision>
     <visual name="polygon_007"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_007.stl" scale="1 1 1"/></geometry><material name="polygon"/></visual>
-    <collision name="polygon_007"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_007.stl" scale="1 1 1"/></geometry></collision>
+    <collision name="polygon_007" concave="yes"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_007.stl" scale="1 1 1"/></geometry></collision>
     <visual name="polygon_008"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_008.stl" scale="1 1 1"/></geometry><material name="polygon"/></visual>
-    <collision name="polygon_008"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_008.stl" scale="1 1 1"/></geometry></collision>
+    <collision name="polygon_008" concave="yes"><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="meshes/obstacle_008.stl" scale="1 1 1"/></geometry></collision>
     <visual name="cylinder_009"><origin xyz="5.683248 1.525508 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.381976" length="0.5"/></geometry><material name="cylinder"/></visual>
     <collision name="cylinder_009"><origin xyz="5.683248 1.525508 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.381976" length="0.5"/></geometry></collision>
     <visual name="cylinder_010"><origin xyz="4.127362 2.446994 0.25" rpy="0 0 0"/><geometry><cylinder radius="0.369055" length="0.5"/></geometry><material name="cylinder"/></visual>
