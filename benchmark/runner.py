@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import multiprocessing
 import os
 import platform
@@ -233,7 +234,7 @@ def _worker_processes(tasks: list[EpisodeTask], workers: int, slots: int) -> Ite
 
 
 def _ray_results(tasks: list[EpisodeTask], workers: int, address: str | None, slots: int) -> Iterator[dict[str, Any]]:
-    """Ray tasks of ``2 * slots`` episodes each, every one a lane (rows come back per Ray task)."""
+    """Ray tasks of up to ``2 * slots`` episodes each, every one a lane (rows come back per Ray task)."""
     try:
         import ray
     except ImportError:
@@ -245,7 +246,8 @@ def _ray_results(tasks: list[EpisodeTask], workers: int, address: str | None, sl
         else:
             ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
     remote = ray.remote(num_cpus=1)(_ray_lane)
-    size = 2 * slots if slots > 1 else 1
+    # Lanes of up to 2 * slots episodes, but at least four Ray tasks per worker so that they balance.
+    size = max(1, min(2 * slots, math.ceil(len(tasks) / (4 * workers)))) if slots > 1 else 1
     pending = [remote.remote(tasks[i : i + size], slots) for i in range(0, len(tasks), size)]
     try:
         while pending:

@@ -2,6 +2,7 @@
 
     scenebench train dqn --suite paper12-v0 --scene a --steps 300000 --seed 0 --out data/agents/dqn-a
     scenebench train dqn ... --out data/agents/dqn-a --resume      # continue from checkpoints/latest.pt
+    scenebench train select data/agents/dqn-a --workers 2           # ship the best checkpoint on held-out episodes
 
 Every hyperparameter of :class:`DQNConfig` / :class:`TD3Config` is also an option (``--learning-rate 1e-4``,
 ``--max-steps 500``, ...); unset options keep the Table I defaults. Also runnable as
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import sys
 import time
 import typing
@@ -60,6 +62,17 @@ def _cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_select(args: argparse.Namespace) -> int:
+    from benchmark.agents.select import select_checkpoint
+
+    frame = select_checkpoint(args.agent_dir, args.episodes, args.seed, args.workers, args.from_step,
+                              progress=not args.no_progress)  # fmt: skip
+    print(frame.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    best = json.loads((Path(args.agent_dir) / "config.json").read_text())["selected"]
+    print(f"model.pt <- {best['checkpoint']} (validation SR {best['validation_sr']:.2f}); last weights: model_last.pt")
+    return 0
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     """Adds ``train dqn`` and ``train td3``."""
     train = sub.add_parser("train", help="train a DRL agent (DQN or TD3, paper Sec. IV)")
@@ -71,6 +84,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         p.add_argument("--no-progress", action="store_true", help="no progress bar")
         _add_config_options(p, cls)
         p.set_defaults(func=_cmd_train)
+    sel = algos.add_parser("select", help="evaluate every checkpoint on held-out episodes; ship the best as model.pt")
+    sel.add_argument("agent_dir")
+    sel.add_argument("--episodes", type=int, default=100, help="validation episodes in the training scene")
+    sel.add_argument("--seed", type=int, default=1000, help="seed of the validation episodes (not the suite's)")
+    sel.add_argument("--workers", type=int, default=1)
+    sel.add_argument("--from-step", type=int, default=0, help="skip checkpoints before this env step")
+    sel.add_argument("--no-progress", action="store_true")
+    sel.set_defaults(func=_cmd_select)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

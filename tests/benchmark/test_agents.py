@@ -9,6 +9,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 import torch
 import torch.nn.functional as F
@@ -326,3 +327,29 @@ def test_the_trainer_advances_curriculum_stages_when_the_threshold_is_met(tmp_pa
     # Visits only count the config's own training scene ("room"), i.e. the first two episodes.
     curve = read_curve(out)
     assert int(np.load(out / "visits.npy").sum()) == sum(int(r["steps"]) for r in curve[:2])
+
+
+def test_select_ships_the_best_checkpoint_on_validation_episodes_and_keeps_the_last(room_suite, tmp_path):
+    out = train(room_suite, "dqn", tmp_path / "agent", 450)
+    last = torch.load(out / "model.pt", weights_only=True)
+    rc = agents_main(["train", "select", str(out), "--episodes", "3", "--seed", "7", "--no-progress"])
+    assert rc == 0
+    table = pd.read_csv(out / "validation" / "checkpoints.csv")
+    steps = sorted(int(p.stem[5:]) for p in (out / "checkpoints").glob("step_*.pt"))
+    assert table["step"].tolist() == steps and len(steps) >= 2
+    # Each SR is the share of successes in that checkpoint's own run folder (3 validation episodes).
+    for row in table.itertuples():
+        run = pd.read_parquet(out / "validation" / "runs" / f"step_{row.step:08d}" / "episodes.parquet")
+        assert len(run) == 3 and row.sr == pytest.approx((run["outcome"] == "success").mean(), abs=1e-4)
+    best = table[table["sr"] == table["sr"].max()].iloc[-1]  # ties: the later checkpoint
+    meta = json.loads((out / "config.json").read_text())
+    assert meta["selected"]["global_step"] == best["step"] and meta["selected"]["validation_seed"] == 7
+    shipped = torch.load(out / "model.pt", weights_only=True)["q"]
+    chosen = torch.load(out / best["checkpoint"], weights_only=True)["q"]
+    assert all(torch.equal(shipped[k], chosen[k]) for k in chosen)
+    kept = torch.load(out / "model_last.pt", weights_only=True)["q"]
+    assert all(torch.equal(kept[k], last["q"][k]) for k in kept)
+    # The validation episodes are drawn afresh, not the suite's.
+    validation = json.loads((out / "validation" / "suite" / "scenes" / "room" / "episodes.json").read_text())
+    suite = json.loads((room_suite / "scenes" / "room" / "episodes.json").read_text())
+    assert validation["episodes"][0]["start"] != suite["episodes"][0]["start"]

@@ -1,0 +1,116 @@
+"""Checkpoint selection on held-out validation episodes: which of an agent's checkpoints to ship as ``model.pt``.
+
+DQN's greedy policy oscillates between checkpoints (on paper12-v0 scene a, 50k steps apart, its success rate on
+the same 100 episodes moved between 0.59 and 0.81), so the last weights are a poor choice. Choosing the best
+checkpoint on the suite's own fixed episodes would fit the test set; this module instead writes a *validation
+suite* of the training scene with freshly drawn episodes (its own seed; same rules as every suite: start and goal
+in the same free region, clearance >= robot radius + 0.05 m) and runs every checkpoint on it with the runner.
+
+    scenebench train select AGENT_DIR [--episodes 100] [--seed 1000] [--workers 2] [--from-step 0]
+
+writes ``AGENT_DIR/validation/`` (the suite, one run folder per checkpoint, resumable, and ``checkpoints.csv``:
+step, checkpoint, sr, spl, collision, timeout), copies the best checkpoint's weights to ``model.pt`` (the last
+weights stay in ``model_last.pt``) and records the choice under ``selected`` in ``config.json``. Ties go to the
+later checkpoint.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from benchmark.agents.config import AgentConfigError, DQNConfig
+from benchmark.agents.folder import load_config
+from benchmark.runner import RunConfig, run
+from scenegen.suites import load_suite, write_suite
+
+__all__ = ["select_checkpoint"]
+
+_STEP = re.compile(r"step_(\d{8})\.pt$")
+
+
+def _validation_suite(folder: Path, config: Any, episodes: int, seed: int) -> Path:
+    path = folder / "suite"
+    if not (path / "suite.json").exists():
+        scene = load_suite(config.suite).scene(config.scene).scene()
+        write_suite(path, f"{config.scene}-validation", [scene], episodes_per_scene=episodes, seed=seed)
+    return path
+
+
+def select_checkpoint(
+    agent_dir: str | Path,
+    episodes: int = 100,
+    seed: int = 1000,
+    workers: int = 1,
+    from_step: int = 0,
+    progress: bool = True,
+) -> pd.DataFrame:
+    """Evaluates every ``checkpoints/step_*.pt`` from ``from_step`` on validation episodes, promotes the best.
+
+    Args:
+        agent_dir: Agent folder (``scenebench train dqn|td3 --out``).
+        episodes: Validation episodes in the training scene.
+        seed: Seed of the validation episodes (not the suite's).
+        workers: Runner workers.
+        from_step: Skip checkpoints before this env step.
+        progress: Progress bars.
+
+    Returns:
+        One row per checkpoint: step, checkpoint (path relative to the folder), sr, spl, collision, timeout.
+
+    Raises:
+        AgentConfigError: not an agent folder, or no checkpoint at or after ``from_step``.
+    """
+    folder = Path(agent_dir)
+    config = load_config(folder)
+    kind = "dqn" if isinstance(config, DQNConfig) else "td3"
+    checkpoints = sorted(
+        (int(m.group(1)), p) for p in (folder / "checkpoints").glob("step_*.pt") if (m := _STEP.search(p.name))
+    )
+    checkpoints = [(step, p) for step, p in checkpoints if step >= from_step]
+    if not checkpoints:
+        raise AgentConfigError(f"{str(folder)!r} has no checkpoints/step_*.pt at or after step {from_step}")
+    validation = folder / "validation"
+    suite = _validation_suite(validation, config, episodes, seed)
+    rows = []
+    for step, path in checkpoints:
+        out = validation / "runs" / path.stem
+        rel = str(path.relative_to(folder))
+        cfg = RunConfig(suite=str(suite), policy=f"{kind}:{folder}", policy_kwargs={"checkpoint": rel}, out=out,
+                        workers=workers, mcap=False, resume=out.exists())  # fmt: skip
+        table = pd.read_parquet(run(cfg, progress=progress) / "episodes.parquet")
+        outcome = table["outcome"]
+        rows.append({
+            "step": step, "checkpoint": rel, "sr": float((outcome == "success").mean()),
+            "spl": float(table["spl"].mean()), "collision": float((outcome == "collision").mean()),
+            "timeout": float((outcome == "timeout").mean()),
+        })  # fmt: skip
+    frame = pd.DataFrame(rows)
+    frame.to_csv(validation / "checkpoints.csv", index=False, float_format="%.4f")
+    best = frame.iloc[frame["sr"][::-1].idxmax()]  # the last of the best: ties go to the later checkpoint
+    _promote(folder, best, episodes, seed)
+    return frame
+
+
+def _promote(folder: Path, best: pd.Series, episodes: int, seed: int) -> None:
+    import torch
+
+    meta_path = folder / "config.json"
+    meta = json.loads(meta_path.read_text())
+    if not (folder / "model_last.pt").exists() and (folder / "model.pt").exists():
+        shutil.copyfile(folder / "model.pt", folder / "model_last.pt")
+    state = torch.load(folder / best["checkpoint"], map_location="cpu", weights_only=True)
+    weights = {k: v for k, v in state.items() if k != "global_step"}
+    tmp = folder / "model.pt.tmp"
+    torch.save(weights, tmp)
+    tmp.replace(folder / "model.pt")
+    meta["selected"] = {
+        "checkpoint": best["checkpoint"], "global_step": int(best["step"]), "validation_sr": float(best["sr"]),
+        "validation_episodes": episodes, "validation_seed": seed, "last_weights": "model_last.pt",
+    }  # fmt: skip
+    meta_path.write_text(json.dumps(meta, indent=2) + "\n")
