@@ -262,10 +262,20 @@ def run_lane(tasks: Iterable[EpisodeTask], slots: int, policy: Policy | None = N
         except PolicyFailure as err:
             run.fail(str(err))
             emit(run.row())
-            lost(None) if not policy.alive() else policy.renew(slot)
+            renew(slot)
             return
         run.start()
         running[slot] = run
+
+    def renew(slot: int) -> None:
+        # A fresh instance for the slot's next episode; a process that is gone takes the lane's other episodes.
+        try:
+            if policy.alive():
+                policy.renew(slot)
+                return
+        except PolicyFailure:
+            pass
+        lost(None)
 
     def lost(culprit: int | None, message: str = "") -> None:
         # The process hung or died (on the culprit's act, if known): that episode is an error; the others lost
@@ -305,10 +315,12 @@ def run_lane(tasks: Iterable[EpisodeTask], slots: int, policy: Policy | None = N
             lost(err.slot, str(err))
             continue
         for slot, answer in zip(order, answers, strict=True):
+            if slot not in running:  # a renew found the process gone: the rest of this round starts over
+                continue
             if isinstance(answer, PolicyFailure):
                 running[slot].fail(str(answer))
                 emit(running.pop(slot).row())
-                policy.renew(slot)
+                renew(slot)
             elif running[slot].advance(*answer):
                 emit(running.pop(slot).row())
 
