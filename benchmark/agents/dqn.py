@@ -73,6 +73,8 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
         q_network.load_state_dict(state["q"])
         target_network.load_state_dict(state["target"])
         optimizer.load_state_dict(state["optimizer"])
+        for group in optimizer.param_groups:  # the saved state carries the old rate; a resume may change it
+            group["lr"] = config.learning_rate
         rng.bit_generator.state = state["rng"]
         env.np_random.bit_generator.state = state["env_rng"]
         visits.counts[:] = state["visits"]

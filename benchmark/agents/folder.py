@@ -18,17 +18,21 @@ import torch
 from benchmark.agents.config import AgentConfig, AgentConfigError, config_from_dict, config_to_dict
 from benchmark.env import package_version
 
-__all__ = ["BUDGET_FIELDS", "CURVE_FIELDS", "Curve", "load_config", "prepare_folder", "save_torch"]
+__all__ = ["CURVE_FIELDS", "RESUMABLE_FIELDS", "Curve", "load_config", "prepare_folder", "save_torch"]
 
 CURVE_FIELDS = ("episode", "steps", "total_steps", "return", "outcome", "rolling_sr", "exploration", "loss")
 """Columns of ``curve.csv``: episode index, its steps, env steps so far, its return, its outcome, the success
 rate over the last ``rolling_window`` episodes, epsilon (DQN) or noise std (TD3) at its end, mean TD loss of
 its updates (empty before learning starts)."""
-BUDGET_FIELDS = ("total_steps", "episodes", "checkpoint_every", "device", "torch_threads", "max_steps")
-"""Config fields a ``--resume`` may change: the budget, where it runs, and the training episodes' step limit
-T_max (lengthening it mid-run is a common way to start short and finish at the paper's limit). Any other change
-is an error. Each resume that changes one is appended to ``config.json``'s ``resumes`` list with the env step it
-took effect at, so the folder says how the agent was really trained."""
+RESUMABLE_FIELDS = (
+    "total_steps", "episodes", "checkpoint_every", "device", "torch_threads", "max_steps", "learning_rate",
+    "actor_learning_rate", "critic_learning_rate",
+)  # fmt: skip
+"""Config fields a ``--resume`` may change: the budget, where it runs, the training episodes' step limit T_max
+(lengthening it mid-run is a common way to start short and finish at the paper's limit) and the learning rates
+(a lower rate to finish is a common schedule). Any other change is an error. Each resume that changes one is
+appended to ``config.json``'s ``resumes`` list with the env step it took effect at, so the folder says how the
+agent was really trained."""
 
 
 def _git_commit() -> str:
@@ -53,7 +57,7 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
     """Creates the folder and writes config.json; returns True when a checkpoint to resume from exists.
 
     Raises:
-        AgentConfigError: resuming with a config that differs outside :data:`BUDGET_FIELDS`, or writing a new
+        AgentConfigError: resuming with a config that differs outside :data:`RESUMABLE_FIELDS`, or writing a new
             run into a folder that already holds one.
     """
     out = Path(out)
@@ -63,11 +67,11 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
         old_meta = json.loads((out / "config.json").read_text())
         old = config_to_dict(load_config(out))
         new = config_to_dict(config)
-        changed = sorted(k for k in new if k not in BUDGET_FIELDS and old.get(k) != new[k])
+        changed = sorted(k for k in new if k not in RESUMABLE_FIELDS and old.get(k) != new[k])
         if changed:
             raise AgentConfigError(
                 f"--resume with a different config: {[(k, old.get(k), new[k]) for k in changed]}; "
-                f"only {list(BUDGET_FIELDS)} may change"
+                f"only {list(RESUMABLE_FIELDS)} may change"
             )
         resumes = list(old_meta.get("resumes", []))
         changes = {k: [old.get(k), new[k]] for k in sorted(new) if old.get(k) != new[k]}

@@ -83,6 +83,11 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
         state = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)
         for name, module in modules.items():
             module.load_state_dict(state[name])
+        # The saved optimiser state carries the old rates; a resume may change them.
+        for optimizer, lr in ((actor_optimizer, config.actor_learning_rate),
+                              (critic_optimizer, config.critic_learning_rate)):  # fmt: skip
+            for group in optimizer.param_groups:
+                group["lr"] = lr
         rng.bit_generator.state = state["rng"]
         env.np_random.bit_generator.state = state["env_rng"]
         visits.counts[:] = state["visits"]

@@ -168,16 +168,19 @@ def test_a_full_replay_ring_loaded_into_a_bigger_buffer_keeps_every_transition_o
     assert same.rewards.tolist() == small.rewards.tolist() and same.pos == small.pos == 2
 
 
-def test_resume_may_lengthen_the_episode_limit_and_records_it(room_suite, tmp_path):
+def test_resume_may_lengthen_the_episode_limit_and_lower_the_rate_and_records_both(room_suite, tmp_path):
     out = train(room_suite, "dqn", tmp_path / "agent", 300)
     step = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)["global_step"]
-    train(room_suite, "dqn", out, 500, "--resume", "--max-steps", "200")
+    train(room_suite, "dqn", out, 500, "--resume", "--max-steps", "200", "--learning-rate", "2e-5")
     meta = json.loads((out / "config.json").read_text())
     assert meta["config"]["max_steps"] == 200 and meta["config"]["total_steps"] == 500
     assert meta["resumes"] == [
-        {"global_step": step, "changed": {"max_steps": [120, 200], "total_steps": [300, 500]},
-         "git_commit": meta["resumes"][0]["git_commit"]}
+        {"global_step": step, "git_commit": meta["resumes"][0]["git_commit"],
+         "changed": {"learning_rate": [1e-4, 2e-5], "max_steps": [120, 200], "total_steps": [300, 500]}}
     ]  # fmt: skip
+    # The optimiser runs at the new rate (its saved state carried the old one).
+    state = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)
+    assert [g["lr"] for g in state["optimizer"]["param_groups"]] == [2e-5]
 
 
 def test_visit_grid_counts_the_robot_centre_pixel_with_row_zero_on_top():
