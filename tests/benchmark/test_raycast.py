@@ -33,6 +33,7 @@ from benchmark.world import World
 from scenegen.export import export_scene, load_scene
 from scenegen.families import family_ids, generate_scene
 from scenegen.scene import CIRCLE_KINDS, RECT_KINDS, Obstacle, Scene
+from tests.benchmark.test_world import box_room
 
 PAPER12 = Path(__file__).resolve().parents[2] / "data" / "suites" / "paper12-v0" / "scenes"
 Z = 0.15  # the paper robot's LiDAR height
@@ -48,14 +49,7 @@ TOL = 1e-5  # float error: PyBullet's answers on well-conditioned beams, the URD
 # -- helpers ---------------------------------------------------------------------------------------------------
 def room(size: float = 10.0, extra: Sequence[Obstacle] = (), h: float = 0.5) -> Scene:
     """A square room with 0.1 m walls on its edges, plus ``extra``."""
-    t = 0.1
-    walls = (
-        Obstacle.box((size / 2, t / 2), (size, t), height=h, kind="wall"),
-        Obstacle.box((size / 2, size - t / 2), (size, t), height=h, kind="wall"),
-        Obstacle.box((t / 2, size / 2), (t, size - 2 * t), height=h, kind="wall"),
-        Obstacle.box((size - t / 2, size / 2), (t, size - 2 * t), height=h, kind="wall"),
-    )
-    return Scene("room", walls + tuple(extra), width_m=size, height_m=size)
+    return box_room(size, tuple(extra), h)
 
 
 def resized(obstacles: Sequence[Obstacle], eps: float, eps_polygon: float | None = None) -> list[Obstacle]:

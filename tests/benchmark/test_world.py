@@ -18,9 +18,8 @@ ROOM = 4.0
 WALL = 0.1
 
 
-def box_room(size: float = ROOM, extra: tuple[Obstacle, ...] = ()) -> Scene:
-    """A square room of ``size`` m with 0.1 m walls on its edges: free interior [0.1, size - 0.1]^2."""
-    h = 0.5
+def box_room(size: float = ROOM, extra: tuple[Obstacle, ...] = (), h: float = 0.5) -> Scene:
+    """A square room of ``size`` m with 0.1 m walls ``h`` m high on its edges: free interior [0.1, size - 0.1]^2."""
     walls = (
         Obstacle.box((size / 2, WALL / 2), (size, WALL), height=h, kind="wall"),
         Obstacle.box((size / 2, size - WALL / 2), (size, WALL), height=h, kind="wall"),
