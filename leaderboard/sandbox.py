@@ -37,6 +37,7 @@ import sys
 import time
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass
+from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -351,26 +352,11 @@ class SandboxedPolicy(PolicyProcess):
         _prepare_workdir(self.workdir, self.uid)
         super().__init__(spec, {}, step_timeout=step_timeout, start_timeout=start_timeout)
 
-    def start(self) -> ObservationSpec:
-        """Starts the sandboxed child and returns the policy's (re-validated) ObservationSpec."""
-        parent, child = self._ctx.Pipe()
-        self._proc = self._ctx.Process(
-            target=_sandbox_main,
-            args=(child, self.spec, {}, str(self.workdir), self.limits, self.uid, self.hide),
-            daemon=True,
-        )
-        self._proc.start()
-        child.close()
-        self._conn = parent
-        status, payload = self._receive(self.start_timeout, "loading")
-        if status != "ready":
-            self.close()
-            raise PolicyFailure(f"policy {self.spec!r} failed to load: {payload}")
-        try:
-            return _clean_spec(payload)
-        except (PolicyFailure, TypeError, ValueError) as err:
-            self.close()
-            raise PolicyFailure(f"policy {self.spec!r} failed to load: {err}") from None
+    def _child(self, conn: Connection) -> tuple[Any, tuple[Any, ...]]:
+        return _sandbox_main, (conn, self.spec, {}, str(self.workdir), self.limits, self.uid, self.hide)
+
+    def _accept(self, spec: Any) -> ObservationSpec:
+        return _clean_spec(spec)  # the child is untrusted: rebuild its announced spec from plain values
 
     def _receive(self, timeout: float, what: str) -> tuple[str, Any]:
         assert self._conn is not None and self._proc is not None

@@ -145,7 +145,8 @@ class PolicyProcess:
     def start(self) -> ObservationSpec:
         """Starts the child and returns the policy's ObservationSpec; PolicyFailure if it cannot load."""
         parent, child = self._ctx.Pipe()
-        self._proc = self._ctx.Process(target=_serve, args=(child, self.spec, self.kwargs), daemon=True)
+        target, args = self._child(child)
+        self._proc = self._ctx.Process(target=target, args=args, daemon=True)
         self._proc.start()
         child.close()
         self._conn = parent
@@ -153,7 +154,19 @@ class PolicyProcess:
         if status != "ready":
             self.close()
             raise PolicyFailure(f"policy {self.spec!r} failed to load: {payload}")
-        return payload
+        try:
+            return self._accept(payload)
+        except (PolicyFailure, TypeError, ValueError) as err:
+            self.close()
+            raise PolicyFailure(f"policy {self.spec!r} failed to load: {err}") from None
+
+    def _child(self, conn: Connection) -> tuple[Any, tuple[Any, ...]]:
+        """The child's target and arguments (a subclass may run it elsewhere, e.g. in a sandbox)."""
+        return _serve, (conn, self.spec, self.kwargs)
+
+    def _accept(self, spec: Any) -> ObservationSpec:
+        """The ObservationSpec the child announced (a subclass may re-validate what an untrusted child sent)."""
+        return spec
 
     def restart(self) -> None:
         """Kills the child (if any) and starts a fresh one."""
