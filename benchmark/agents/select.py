@@ -102,7 +102,10 @@ def _promote(folder: Path, best: pd.Series, episodes: int, seed: int) -> None:
 
     meta_path = folder / "config.json"
     meta = json.loads(meta_path.read_text())
-    if not (folder / "model_last.pt").exists() and (folder / "model.pt").exists():
+    # model.pt is training's last output unless a selection promoted it (a resumed training run rewrites
+    # config.json without "selected" and model.pt with its new last weights).
+    promoted = "selected" in meta and (folder / "model_last.pt").exists()
+    if not promoted and (folder / "model.pt").exists():
         shutil.copyfile(folder / "model.pt", folder / "model_last.pt")
     state = torch.load(folder / best["checkpoint"], map_location="cpu", weights_only=True)
     weights = {k: v for k, v in state.items() if k != "global_step"}
