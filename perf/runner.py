@@ -46,6 +46,13 @@ def main() -> None:
         t2, two = timed(RunConfig(out=Path(tmp) / "w2", workers=2, **base))
         ts, single = timed(RunConfig(out=Path(tmp) / "s1", workers=1, slots=1, **base))
         tr, ray_table = timed(RunConfig(out=Path(tmp) / "ray", workers=2, backend="ray", **base))
+        # Ray's fixed start-up (ray.init with 2 CPUs and shutdown), which the Ray run above includes.
+        import ray
+
+        start = time.perf_counter()
+        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+        ray.shutdown()
+        t_ray_start = time.perf_counter() - start
         n = len(one)
         result.update(
             {
@@ -56,6 +63,8 @@ def main() -> None:
                 "ratio_2_over_1": round(t1 / t2, 3),
                 "episodes_per_s_ray_2_workers": round(n / tr, 3),
                 "ray_overhead_vs_local_2_workers": round(tr / t2 - 1, 3),
+                "ray_start_s": round(t_ray_start, 2),
+                "ray_overhead_without_start": round((tr - t_ray_start) / t2 - 1, 3),
                 "episodes_per_s_1_worker_1_slot": round(n / ts, 3),
                 "lanes_speedup_1_worker": round(ts / t1, 3),
                 "tables_equal": bool(one.equals(two) and one.equals(ray_table) and one.equals(single)),
