@@ -27,7 +27,7 @@ import difflib
 import hashlib
 import hmac
 import os
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -217,38 +217,28 @@ def _v1(split: str, name: str) -> Protocol:
     )
 
 
+_TEST = Protocol(
+    name="leaderboard-test",
+    suite="procedural-v0",
+    split="dev",
+    scenes=("dev-000", "dev-008"),
+    episodes_per_scene=2,
+    time_limit_s=15.0,
+    step_timeout_s=1.0,
+    start_timeout_s=30.0,
+    max_wall_s=120.0,
+    reference_scene="train-001",
+    ss_window=60,
+    ss_stride=70,
+    ss_angle_step=45,
+)
+
 PROTOCOLS: dict[str, Protocol] = {
     "leaderboard-v1": _v1("test", "leaderboard-v1"),
     "leaderboard-v1-dev": _v1("dev", "leaderboard-v1-dev"),
-    "leaderboard-test": Protocol(
-        name="leaderboard-test",
-        suite="procedural-v0",
-        split="dev",
-        scenes=("dev-000", "dev-008"),
-        episodes_per_scene=2,
-        time_limit_s=15.0,
-        step_timeout_s=1.0,
-        start_timeout_s=30.0,
-        max_wall_s=120.0,
-        reference_scene="train-001",
-        ss_window=60,
-        ss_stride=70,
-        ss_angle_step=45,
-    ),
-    "leaderboard-smoke": Protocol(
-        name="leaderboard-smoke",
-        suite="procedural-v0",
-        split="dev",
-        scenes=("dev-000",),
-        episodes_per_scene=1,
-        time_limit_s=5.0,
-        step_timeout_s=1.0,
-        start_timeout_s=30.0,
-        max_wall_s=120.0,
-        reference_scene="train-001",
-        ss_window=60,
-        ss_stride=70,
-        ss_angle_step=45,
+    "leaderboard-test": _TEST,
+    "leaderboard-smoke": replace(
+        _TEST, name="leaderboard-smoke", scenes=("dev-000",), episodes_per_scene=1, time_limit_s=5.0
     ),
 }
 """Registered protocols by versioned id."""

@@ -359,10 +359,8 @@ class SandboxedPolicy(PolicyProcess):
         return _clean_spec(spec)  # the child is untrusted: rebuild its announced spec from plain values
 
     def _receive(self, timeout: float, what: str) -> tuple[str, Any]:
+        self._await(timeout, what)
         assert self._conn is not None and self._proc is not None
-        if not self._conn.poll(timeout):
-            self._kill()
-            raise PolicyFailure(f"policy {self.spec!r} did not answer {what} within {timeout} s (killed)")
         try:
             data = self._conn.recv_bytes(MAX_MESSAGE_BYTES)
         except (EOFError, OSError):

@@ -25,8 +25,15 @@ from tqdm import tqdm
 
 from benchmark.agents.config import DQNConfig
 from benchmark.agents.curriculum import Curriculum
-from benchmark.agents.folder import Curve, interrupted, prepare_folder, save_torch, stop_on_sigterm
-from benchmark.agents.networks import DQNNetwork, init_parameters, to_tensor
+from benchmark.agents.folder import (
+    Curve,
+    interrupted,
+    prepare_folder,
+    save_torch,
+    set_learning_rate,
+    stop_on_sigterm,
+)
+from benchmark.agents.networks import DQNNetwork, batch_to_tensors, init_parameters, to_tensor
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import NavEnv, RewardConfig
@@ -73,8 +80,7 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
         q_network.load_state_dict(state["q"])
         target_network.load_state_dict(state["target"])
         optimizer.load_state_dict(state["optimizer"])
-        for group in optimizer.param_groups:  # the saved state carries the old rate; a resume may change it
-            group["lr"] = config.learning_rate
+        set_learning_rate(optimizer, config.learning_rate)
         rng.bit_generator.state = state["rng"]
         env.np_random.bit_generator.state = state["env_rng"]
         visits.counts[:] = state["visits"]
@@ -143,11 +149,9 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
 
             # One TD update every train_frequency steps once learning has started.
             if global_step > config.learning_starts and global_step % config.train_frequency == 0:
-                batch = buffer.sample(config.batch_size, rng)
-                b_obs, b_next = to_tensor(batch["obs"], device), to_tensor(batch["next_obs"], device)
-                actions = torch.as_tensor(batch["actions"], device=device)
-                rewards = torch.as_tensor(batch["rewards"], device=device)
-                discounts = torch.as_tensor(batch["discounts"], device=device)
+                b_obs, actions, rewards, discounts, b_next = batch_to_tensors(
+                    buffer.sample(config.batch_size, rng), device
+                )
                 with torch.no_grad():
                     next_q = target_network(b_next)
                     if config.double_q:
@@ -169,11 +173,8 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
             if terminated or truncated:
                 outcomes.append(info["outcome"] == "success")
                 sr = sum(outcomes) / len(outcomes)
-                curve.write(
-                    episode=episode, steps=episode_steps, total_steps=global_step, outcome=info["outcome"],
-                    rolling_sr=f"{sr:.4f}", exploration=f"{epsilon:.4f}",
-                    loss=f"{np.mean(losses):.6f}" if losses else "", **{"return": f"{episode_return:.4f}"},
-                )  # fmt: skip
+                curve.write_episode(episode, episode_steps, global_step, episode_return, info["outcome"], sr, epsilon,
+                                    losses)  # fmt: skip
                 episode += 1
                 if config.episodes is not None:
                     bar.update(1)

@@ -13,12 +13,15 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 
 from benchmark.agents.config import AgentConfig, AgentConfigError, config_from_dict, config_to_dict
 from benchmark.env import package_version
 
-__all__ = ["CURVE_FIELDS", "RESUMABLE_FIELDS", "Curve", "load_config", "prepare_folder", "save_torch"]
+__all__ = [
+    "CURVE_FIELDS", "RESUMABLE_FIELDS", "Curve", "load_config", "prepare_folder", "save_torch", "set_learning_rate",
+]  # fmt: skip
 
 CURVE_FIELDS = ("episode", "steps", "total_steps", "return", "outcome", "rolling_sr", "exploration", "loss")
 """Columns of ``curve.csv``: episode index, its steps, env steps so far, its return, its outcome, the success
@@ -108,8 +111,23 @@ class Curve:
         self._writer.writerow(row)
         self._file.flush()
 
+    def write_episode(self, episode: int, steps: int, total_steps: int, episode_return: float, outcome: str,
+                      rolling_sr: float, exploration: float, losses: list[float]) -> None:  # fmt: skip
+        """One row of :data:`CURVE_FIELDS` for a finished training episode (``losses``: its TD losses)."""
+        self.write(
+            episode=episode, steps=steps, total_steps=total_steps, outcome=outcome, rolling_sr=f"{rolling_sr:.4f}",
+            exploration=f"{exploration:.4f}", loss=f"{np.mean(losses):.6f}" if losses else "",
+            **{"return": f"{episode_return:.4f}"},
+        )  # fmt: skip
+
     def close(self) -> None:
         self._file.close()
+
+
+def set_learning_rate(optimizer: torch.optim.Optimizer, lr: float) -> None:
+    """Sets every parameter group's rate: a restored optimiser state carries the old one, and a resume may change it."""
+    for group in optimizer.param_groups:
+        group["lr"] = lr
 
 
 def save_torch(obj: Any, path: Path) -> None:

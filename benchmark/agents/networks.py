@@ -69,6 +69,17 @@ def to_tensor(obs: Any, device: torch.device | str = "cpu") -> Any:
     return torch.as_tensor(obs, dtype=torch.float32, device=device)
 
 
+def batch_to_tensors(batch: dict[str, Any], device: torch.device | str = "cpu") -> tuple[Any, ...]:
+    """A replay minibatch (:meth:`ReplayBuffer.sample`) as tensors: (obs, actions, rewards, discounts, next_obs)."""
+    return (
+        to_tensor(batch["obs"], device),
+        torch.as_tensor(batch["actions"], device=device),
+        torch.as_tensor(batch["rewards"], device=device),
+        torch.as_tensor(batch["discounts"], device=device),
+        to_tensor(batch["next_obs"], device),
+    )
+
+
 def map_trunk(channels: int) -> nn.Sequential:
     """(B, channels, 60, 60) -> (B, 512) (module docstring)."""
     return nn.Sequential(

@@ -23,8 +23,15 @@ from tqdm import tqdm
 
 from benchmark.agents.config import TD3Config
 from benchmark.agents.dqn import linear_schedule
-from benchmark.agents.folder import Curve, interrupted, prepare_folder, save_torch, stop_on_sigterm
-from benchmark.agents.networks import TD3Actor, TD3Critic, init_parameters, to_tensor
+from benchmark.agents.folder import (
+    Curve,
+    interrupted,
+    prepare_folder,
+    save_torch,
+    set_learning_rate,
+    stop_on_sigterm,
+)
+from benchmark.agents.networks import TD3Actor, TD3Critic, batch_to_tensors, init_parameters, to_tensor
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import TD3_HIGH, TD3_LOW, NavEnv, RewardConfig
@@ -83,11 +90,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
         state = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)
         for name, module in modules.items():
             module.load_state_dict(state[name])
-        # The saved optimiser state carries the old rates; a resume may change them.
-        for optimizer, lr in ((actor_optimizer, config.actor_learning_rate),
-                              (critic_optimizer, config.critic_learning_rate)):  # fmt: skip
-            for group in optimizer.param_groups:
-                group["lr"] = lr
+        set_learning_rate(actor_optimizer, config.actor_learning_rate)
+        set_learning_rate(critic_optimizer, config.critic_learning_rate)
         rng.bit_generator.state = state["rng"]
         env.np_random.bit_generator.state = state["env_rng"]
         visits.counts[:] = state["visits"]
@@ -142,11 +146,9 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
 
             # Critic update every train_frequency steps; actor and targets every policy_delay critic updates.
             if global_step > config.learning_starts and global_step % config.train_frequency == 0:
-                batch = buffer.sample(config.batch_size, rng)
-                b_obs, b_next = to_tensor(batch["obs"], device), to_tensor(batch["next_obs"], device)
-                actions = torch.as_tensor(batch["actions"], device=device)
-                rewards = torch.as_tensor(batch["rewards"], device=device)
-                discounts = torch.as_tensor(batch["discounts"], device=device)
+                b_obs, actions, rewards, discounts, b_next = batch_to_tensors(
+                    buffer.sample(config.batch_size, rng), device
+                )
                 with torch.no_grad():
                     smoothing = torch.as_tensor(
                         rng.normal(0.0, config.policy_noise, size=(len(actions), 2)), device=device
@@ -180,11 +182,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
             if terminated or truncated:
                 outcomes.append(info["outcome"] == "success")
                 sr = sum(outcomes) / len(outcomes)
-                curve.write(
-                    episode=episode, steps=episode_steps, total_steps=global_step, outcome=info["outcome"],
-                    rolling_sr=f"{sr:.4f}", exploration=f"{noise:.4f}", loss=f"{np.mean(losses):.6f}" if losses else "",
-                    **{"return": f"{episode_return:.4f}"},
-                )  # fmt: skip
+                curve.write_episode(episode, episode_steps, global_step, episode_return, info["outcome"], sr, noise,
+                                    losses)  # fmt: skip
                 episode += 1
                 if config.episodes is not None:
                     bar.update(1)

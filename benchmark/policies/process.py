@@ -173,11 +173,16 @@ class PolicyProcess:
         self.close()
         self.observation = self.start()
 
-    def _receive(self, timeout: float, what: str) -> tuple[str, Any]:
+    def _await(self, timeout: float, what: str) -> None:
+        """Waits for the child's next message; kills it and raises PolicyFailure after ``timeout`` s."""
         assert self._conn is not None and self._proc is not None
         if not self._conn.poll(timeout):
             self._kill()
             raise PolicyFailure(f"policy {self.spec!r} did not answer {what} within {timeout} s (killed)")
+
+    def _receive(self, timeout: float, what: str) -> tuple[str, Any]:
+        self._await(timeout, what)
+        assert self._conn is not None and self._proc is not None
         try:
             return self._conn.recv()
         except (EOFError, OSError):
