@@ -19,6 +19,7 @@ from __future__ import annotations
 import json
 import re
 import shutil
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -36,9 +37,19 @@ _STEP = re.compile(r"step_(\d{8})\.pt$")
 
 def _validation_suite(folder: Path, config: Any, episodes: int, seed: int) -> Path:
     path = folder / "suite"
+    scene = load_suite(config.suite).scene(config.scene).scene()
     if not (path / "suite.json").exists():
-        scene = load_suite(config.suite).scene(config.scene).scene()
         write_suite(path, f"{config.scene}-validation", [scene], episodes_per_scene=episodes, seed=seed)
+        return path
+    # The cached runs are only comparable if they ran on the episodes asked for now: redraw them (one scene,
+    # cheap) and compare the suite hash, which covers every episode.
+    with tempfile.TemporaryDirectory() as tmp:
+        wanted = write_suite(Path(tmp) / "suite", f"{config.scene}-validation", [scene], episodes, seed)
+        if load_suite(wanted).suite_hash != load_suite(path).suite_hash:
+            raise AgentConfigError(
+                f"{str(folder)!r} holds validation runs on other episodes than --episodes {episodes} --seed {seed}; "
+                "pass the values that wrote it, or move that folder away to validate afresh"
+            )
     return path
 
 

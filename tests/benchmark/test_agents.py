@@ -20,6 +20,7 @@ from benchmark.agents.dqn import train_dqn
 from benchmark.agents.networks import APRec, DQNNetwork, TD3Actor, TD3Critic, init_parameters
 from benchmark.agents.policy import load_dqn_policy, load_td3_policy
 from benchmark.agents.replay import ReplayBuffer
+from benchmark.agents.select import select_checkpoint
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import DQN_ACTIONS, NavEnv
 from benchmark.observations import get_observation
@@ -363,3 +364,9 @@ def test_select_ships_the_best_checkpoint_on_validation_episodes_and_keeps_the_l
     validation = json.loads((out / "validation" / "suite" / "scenes" / "room" / "episodes.json").read_text())
     suite = json.loads((room_suite / "scenes" / "room" / "episodes.json").read_text())
     assert validation["episodes"][0]["start"] != suite["episodes"][0]["start"]
+    # Other episodes than the cached runs': refused, and nothing cached is touched.
+    before = (out / "validation" / "checkpoints.csv").read_bytes()
+    for episodes, seed in ((3, 8), (4, 7)):
+        with pytest.raises(AgentConfigError, match=f"--episodes {episodes} --seed {seed}"):
+            select_checkpoint(out, episodes=episodes, seed=seed, progress=False)
+    assert (out / "validation" / "checkpoints.csv").read_bytes() == before
