@@ -1,0 +1,53 @@
+"""The shipped agent ``data/agents/dqn-local-map-a``: its files agree with each other, and its weights reproduce its
+shipped per-episode results when the runner plays them again."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from benchmark.results import summarize
+from benchmark.runner import RunConfig, run
+
+AGENT = Path(__file__).resolve().parents[2] / "data" / "agents" / "dqn-local-map-a"
+
+
+@pytest.fixture(scope="module")
+def shipped() -> pd.DataFrame:
+    return pd.read_csv(AGENT / "episodes.csv")
+
+
+def test_shipped_agent_is_small_and_its_files_agree(shipped: pd.DataFrame) -> None:
+    assert sum(p.stat().st_size for p in AGENT.rglob("*") if p.is_file()) < 5 * 2**20
+    meta = json.loads((AGENT / "config.json").read_text())
+    results = pd.read_csv(AGENT / "results.csv")
+    # results.csv is the runner's summary of episodes.csv: 100 episodes in every paper12-v0 scene.
+    expected = summarize(shipped)
+    assert list(results["scene"]) == list("abcdefghijkl") and set(results["episodes"]) == {100}
+    for column in ("sr", "sr_low", "sr_high", "spl", "collision", "timeout"):
+        np.testing.assert_allclose(results[column], expected[column], atol=1e-4, err_msg=column)
+    assert set(results["model_steps"]) == {meta["selected"]["global_step"]}
+    # The visit grid counts every training step in the training scene (Eq. 13's input), including the steps of
+    # episodes that a phase's budget cut short (the curve only lists finished episodes).
+    curve = pd.read_csv(AGENT / "curve.csv")
+    total = meta["config"]["total_steps"]
+    assert int(np.load(AGENT / "visits.npy").sum()) == total
+    assert curve["total_steps"].is_monotonic_increasing and curve["total_steps"].iloc[-1] <= total
+    assert total - curve["steps"].sum() < 0.001 * total
+
+
+def test_shipped_weights_replay_the_shipped_episodes(shipped: pd.DataFrame, tmp_path: Path) -> None:
+    """Episodes 0-4 of scene a (four successes and one of the starts no constant-speed action escapes)."""
+    cfg = RunConfig(suite="paper12-v0", policy=f"dqn:{AGENT}", out=tmp_path / "run", scenes=("a",), episodes=5,
+                    mcap=False, isolate=False)  # fmt: skip
+    rows = pd.read_parquet(run(cfg, progress=False) / "episodes.parquet").sort_values("episode")
+    want = shipped[shipped["scene"] == "a"].sort_values("episode").head(5)
+    assert set(want["outcome"]) == {"success", "collision"}
+    for column in ("episode", "seed", "outcome", "steps"):
+        assert rows[column].tolist() == want[column].tolist(), column
+    for column in ("time_s", "path_length_m", "spl", "min_clearance_m"):
+        np.testing.assert_allclose(rows[column], want[column], rtol=1e-9, err_msg=column)
