@@ -101,7 +101,9 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
             "global_step": global_step,
             "episode": episode,
         }
-        save_torch({"q": state["q"], "global_step": global_step}, out / "checkpoints" / f"step_{global_step:08d}.pt")
+        # A step checkpoint carries the visit grid so far: `train select` ships it with the chosen weights.
+        step_state = {"q": state["q"], "global_step": global_step, "visits": torch.from_numpy(visits.counts.copy())}
+        save_torch(step_state, out / "checkpoints" / f"step_{global_step:08d}.pt")
         buffer.save(out / "checkpoints" / "latest_replay.npz")
         save_torch(state, out / "checkpoints" / "latest.pt")
 

@@ -9,9 +9,9 @@ in the same free region, clearance >= robot radius + 0.05 m) and runs every chec
     scenebench train select AGENT_DIR [--episodes 100] [--seed 1000] [--workers 2] [--from-step 0]
 
 writes ``AGENT_DIR/validation/`` (the suite, one run folder per checkpoint, resumable, and ``checkpoints.csv``:
-step, checkpoint, sr, spl, collision, timeout), copies the best checkpoint's weights to ``model.pt`` (the last
-weights stay in ``model_last.pt``) and records the choice under ``selected`` in ``config.json``. Ties go to the
-later checkpoint.
+step, checkpoint, sr, spl, collision, timeout), copies the best checkpoint's weights to ``model.pt`` and its visit
+grid to ``visits.npy`` (the last weights and the grid of all training steps stay in ``model_last.pt`` and
+``visits_last.npy``) and records the choice under ``selected`` in ``config.json``. Ties go to the later checkpoint.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from benchmark.agents.config import AgentConfigError, DQNConfig
@@ -115,16 +116,26 @@ def _promote(folder: Path, best: pd.Series, episodes: int, seed: int) -> None:
     meta = json.loads(meta_path.read_text())
     # model.pt is training's last output unless a selection promoted it (a resumed training run rewrites
     # config.json without "selected" and model.pt with its new last weights).
-    promoted = "selected" in meta and (folder / "model_last.pt").exists()
-    if not promoted and (folder / "model.pt").exists():
-        shutil.copyfile(folder / "model.pt", folder / "model_last.pt")
+    for name, last in (("model.pt", "model_last.pt"), ("visits.npy", "visits_last.npy")):
+        promoted = "selected" in meta and (folder / last).exists()
+        if not promoted and (folder / name).exists():
+            shutil.copyfile(folder / name, folder / last)
     state = torch.load(folder / best["checkpoint"], map_location="cpu", weights_only=True)
-    weights = {k: v for k, v in state.items() if k != "global_step"}
+    weights = {k: v for k, v in state.items() if k not in ("global_step", "visits")}
     tmp = folder / "model.pt.tmp"
     torch.save(weights, tmp)
     tmp.replace(folder / "model.pt")
+    # Eq. 13 weights by where the agent went while learning the shipped weights, so the visit grid travels with
+    # them. Checkpoints written before step checkpoints carried it keep the grid of all training steps.
+    visits_step = None
+    if "visits" in state:
+        with (folder / "visits.npy.tmp").open("wb") as f:
+            np.save(f, state["visits"].numpy())
+        (folder / "visits.npy.tmp").replace(folder / "visits.npy")
+        visits_step = int(best["step"])
     meta["selected"] = {
         "checkpoint": best["checkpoint"], "global_step": int(best["step"]), "validation_sr": float(best["sr"]),
         "validation_episodes": episodes, "validation_seed": seed, "last_weights": "model_last.pt",
+        "visits_up_to_step": visits_step, "last_visits": "visits_last.npy",
     }  # fmt: skip
     meta_path.write_text(json.dumps(meta, indent=2) + "\n")

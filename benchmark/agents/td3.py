@@ -107,7 +107,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
             outcomes=list(outcomes), global_step=global_step, episode=episode, updates=updates,
         )  # fmt: skip
         weights = {"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()}
-        save_torch({**weights, "global_step": global_step}, out / "checkpoints" / f"step_{global_step:08d}.pt")
+        step_state = {**weights, "global_step": global_step, "visits": torch.from_numpy(visits.counts.copy())}
+        save_torch(step_state, out / "checkpoints" / f"step_{global_step:08d}.pt")
         buffer.save(out / "checkpoints" / "latest_replay.npz")
         save_torch(state, out / "checkpoints" / "latest.pt")
 

@@ -353,6 +353,10 @@ def test_select_ships_the_best_checkpoint_on_validation_episodes_and_keeps_the_l
     assert all(torch.equal(shipped[k], chosen[k]) for k in chosen)
     kept = torch.load(out / "model_last.pt", weights_only=True)["q"]
     assert all(torch.equal(kept[k], last["q"][k]) for k in kept)
+    # The visit grid shipped is the chosen checkpoint's (every step up to it); the full one is kept.
+    assert int(np.load(out / "visits.npy").sum()) == best["step"] == meta["selected"]["visits_up_to_step"]
+    assert int(np.load(out / "visits_last.npy").sum()) == 450
+    assert np.all(np.load(out / "visits_last.npy") >= np.load(out / "visits.npy"))
     # Selecting twice keeps the last weights; training on and selecting again refreshes them.
     assert agents_main(["train", "select", str(out), "--episodes", "3", "--seed", "7", "--no-progress"]) == 0
     assert all(torch.equal(torch.load(out / "model_last.pt", weights_only=True)["q"][k], last["q"][k]) for k in kept)
@@ -360,6 +364,7 @@ def test_select_ships_the_best_checkpoint_on_validation_episodes_and_keeps_the_l
     newer = torch.load(out / "model.pt", weights_only=True)["q"]
     assert agents_main(["train", "select", str(out), "--episodes", "3", "--seed", "7", "--no-progress"]) == 0
     assert all(torch.equal(torch.load(out / "model_last.pt", weights_only=True)["q"][k], newer[k]) for k in newer)
+    assert int(np.load(out / "visits_last.npy").sum()) == 650
     # The validation episodes are drawn afresh, not the suite's.
     validation = json.loads((out / "validation" / "suite" / "scenes" / "room" / "episodes.json").read_text())
     suite = json.loads((room_suite / "scenes" / "room" / "episodes.json").read_text())
