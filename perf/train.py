@@ -1,6 +1,6 @@
 """Training throughput on CPU: env steps/s during collection (env step + greedy action of the local-map Q network
 or TD3 actor + replay insert) and gradient updates/s (minibatch of 64 from the replay buffer, Table I), for DQN and
-TD3, all measured in this run with one torch thread.
+TD3, all measured in this run with one torch thread; then the same updates with two threads.
 
 Prints one JSON line.
 
@@ -115,6 +115,10 @@ def main() -> None:
             a_opt.step()
 
     td3_updates = timed(td3_update, args.updates)
+    # The same updates with two intra-op threads, side by side: does the learner gain from the second core?
+    torch.set_num_threads(2)
+    dqn_updates_2, td3_updates_2 = timed(dqn_update, args.updates), timed(td3_update, args.updates)
+    torch.set_num_threads(1)
     print(json.dumps({
         "scene": args.scene,
         "torch_threads": 1,
@@ -122,6 +126,10 @@ def main() -> None:
         "dqn_updates_per_s": round(dqn_updates, 1),
         "td3_collect_steps_per_s": round(td3_steps, 1),
         "td3_critic_updates_per_s": round(td3_updates, 1),
+        "dqn_updates_per_s_2_threads": round(dqn_updates_2, 1),
+        "td3_critic_updates_per_s_2_threads": round(td3_updates_2, 1),
+        "dqn_update_speedup_2_threads": round(dqn_updates_2 / dqn_updates, 3),
+        "td3_update_speedup_2_threads": round(td3_updates_2 / td3_updates, 3),
         "batch_size": 64,
     }))  # fmt: skip
 

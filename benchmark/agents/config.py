@@ -86,7 +86,9 @@ class DQNConfig:
     device: str = "cpu"
     """Torch device (``cuda`` when present and wanted)."""
     torch_threads: int = 1
-    """Intra-op CPU threads of torch (1 leaves the other core to the simulator on a 2-core machine)."""
+    """Intra-op CPU threads of torch. A run's bytes depend on the count (same count, same bytes), so the default of
+    1 reproduces on every machine; on an idle 2-core CPU, 2 trains ~1.3x faster (the updates take most of the time
+    and gain 1.35x, ``perf/train.py``)."""
 
 
 @dataclass(frozen=True)
@@ -150,7 +152,7 @@ class TD3Config:
     device: str = "cpu"
     """Torch device."""
     torch_threads: int = 1
-    """Intra-op CPU threads of torch."""
+    """Intra-op CPU threads of torch (as for DQN; the TD3 updates gain 1.50x from 2 threads)."""
 
 
 AgentConfig = DQNConfig | TD3Config
