@@ -16,6 +16,7 @@ grid to ``visits.npy`` (the last weights and the grid of all training steps stay
 
 from __future__ import annotations
 
+import hashlib
 import json
 import re
 import shutil
@@ -114,11 +115,18 @@ def _promote(folder: Path, best: pd.Series, episodes: int, seed: int) -> None:
 
     meta_path = folder / "config.json"
     meta = json.loads(meta_path.read_text())
-    # model.pt is training's last output unless a selection promoted it (a resumed training run rewrites
-    # config.json without "selected" and model.pt with its new last weights).
+    # model.pt and visits.npy are training's last output unless they are the copies a selection wrote. That is
+    # told by content, not by the "selected" entry alone: a training run resumed before a selection and ending
+    # after it writes new last weights under a config.json that already says "selected".
+    previous = meta.get("selected", {})
     for name, last in (("model.pt", "model_last.pt"), ("visits.npy", "visits_last.npy")):
-        promoted = "selected" in meta and (folder / last).exists()
-        if not promoted and (folder / name).exists():
+        if not (folder / name).exists():
+            continue
+        if "sha256" in previous:
+            promoted = previous["sha256"].get(name) == _sha256(folder / name)
+        else:  # selections before hashes were recorded
+            promoted = bool(previous) and (folder / last).exists()
+        if not promoted:
             shutil.copyfile(folder / name, folder / last)
     state = torch.load(folder / best["checkpoint"], map_location="cpu", weights_only=True)
     weights = {k: v for k, v in state.items() if k not in ("global_step", "visits")}
@@ -133,9 +141,14 @@ def _promote(folder: Path, best: pd.Series, episodes: int, seed: int) -> None:
             np.save(f, state["visits"].numpy())
         (folder / "visits.npy.tmp").replace(folder / "visits.npy")
         visits_step = int(best["step"])
+    hashes = {name: _sha256(folder / name) for name in ("model.pt", "visits.npy") if (folder / name).exists()}
     meta["selected"] = {
         "checkpoint": best["checkpoint"], "global_step": int(best["step"]), "validation_sr": float(best["sr"]),
         "validation_episodes": episodes, "validation_seed": seed, "last_weights": "model_last.pt",
-        "visits_up_to_step": visits_step, "last_visits": "visits_last.npy",
+        "visits_up_to_step": visits_step, "last_visits": "visits_last.npy", "sha256": hashes,
     }  # fmt: skip
     meta_path.write_text(json.dumps(meta, indent=2) + "\n")
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()

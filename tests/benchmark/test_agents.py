@@ -360,6 +360,15 @@ def test_select_ships_the_best_checkpoint_on_validation_episodes_and_keeps_the_l
     # Selecting twice keeps the last weights; training on and selecting again refreshes them.
     assert agents_main(["train", "select", str(out), "--episodes", "3", "--seed", "7", "--no-progress"]) == 0
     assert all(torch.equal(torch.load(out / "model_last.pt", weights_only=True)["q"][k], last["q"][k]) for k in kept)
+    # A training run resumed before a selection and ending after it leaves new last outputs under a config.json
+    # that already says "selected": they are still kept as the last ones.
+    late = {"q": {k: v + 1.0 for k, v in last["q"].items()}}
+    torch.save(late, out / "model.pt")
+    late_visits = np.load(out / "visits_last.npy") + 1
+    np.save(out / "visits.npy", late_visits)
+    assert agents_main(["train", "select", str(out), "--episodes", "3", "--seed", "7", "--no-progress"]) == 0
+    assert all(torch.equal(torch.load(out / "model_last.pt", weights_only=True)["q"][k], late["q"][k]) for k in kept)
+    assert np.array_equal(np.load(out / "visits_last.npy"), late_visits)
     train(room_suite, "dqn", out, 650, "--resume")
     newer = torch.load(out / "model.pt", weights_only=True)["q"]
     assert agents_main(["train", "select", str(out), "--episodes", "3", "--seed", "7", "--no-progress"]) == 0
