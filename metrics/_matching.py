@@ -13,6 +13,11 @@ image. Then, with ``N = h * w`` and ``S_t`` the template's count,
 where the numerator is an exact integer in float32 (below 2**24 for templates up to 64 x 64; float64 beyond), so
 the only rounding is in the final scaling: the result agrees with OpenCV to about 1e-7. OpenCV's degenerate rules
 (``templmatch.cpp``): a constant template gives 1 everywhere, a zero-variance image window gives 0.
+
+For large templates ``C`` can instead come from real FFTs in float64 (:class:`_FFTCorrelation`), rounded to the
+nearest integer: the FFT's error is far below 0.5, so the counts, and with them every score, are bit-identical to the
+direct path. Which one runs is a cost model (:func:`select_backend`); only ``C`` changes, ``S_w``, ``S_t`` and the
+score formula are shared.
 """
 
 from __future__ import annotations
@@ -23,13 +28,14 @@ from functools import lru_cache
 
 import cv2
 import numpy as np
+import scipy.fft as sp_fft
 import torch
 import torch.nn.functional as F
 from tqdm.auto import tqdm
 
 from metrics._rotation import rotate_reference, rotation_table
 
-__all__ = ["Matches", "correlation_backends", "match_fast", "match_reference"]
+__all__ = ["Matches", "correlation_backends", "match_fast", "match_reference", "select_backend"]
 
 # Output of one correlation call is kept near this size, so a chunk's scores stay in memory comfortably.
 _CHUNK_BYTES = 32 * 2**20
@@ -139,13 +145,109 @@ def _onednn_works() -> bool:
 
 
 def correlation_backends(device: torch.device) -> tuple[str, ...]:
-    """Exact correlation backends usable on ``device``, fastest first."""
-    if device.type == "cpu" and _onednn_works():
-        return ("onednn-int8", "conv2d")
-    return ("conv2d",)
+    """Exact correlation backends usable on ``device``: the direct ones fastest first, then ``"fft"`` on CPU.
+
+    :func:`select_backend` picks between the first one and ``"fft"``. The FFT runs in scipy on the host, so it is
+    not offered for other devices (it would work there, through a copy to the host and back, but was not measured).
+    """
+    direct = ("onednn-int8", "conv2d") if device.type == "cpu" and _onednn_works() else ("conv2d",)
+    return (*direct, "fft") if device.type == "cpu" else direct
 
 
 _BACKENDS = {"onednn-int8": _correlate_onednn, "conv2d": _correlate_conv2d}
+
+
+def _fft_shape(image_shape: tuple[int, int]) -> tuple[int, int]:
+    """FFT size (rows, columns) for correlating an (H, W) image: the next lengths >= (H, W) pocketfft is fast on.
+
+    No zero padding beyond (H, W) is needed: the circular correlation of size (H, W) wraps only at positions past
+    (H - h, W - w), which are not valid positions and are cut off.
+    """
+    return sp_fft.next_fast_len(image_shape[0]), sp_fft.next_fast_len(image_shape[1], real=True)
+
+
+class _FFTCorrelation:
+    """Exact counts ``C[b, y, x] = sum_{i, j} image[y + i, x + j] * templates[b, i, j]`` by real FFTs in float64.
+
+    With ``G = conj(F(image))`` (computed once per image) and ``P = G F(T)``, ``C = Re F(P) / (Hf Wf)``: a forward
+    transform of ``P`` replaces the inverse of ``conj(P)``, which saves a conjugation pass. The template transform
+    is pruned (its rows beyond ``h`` are zero, so the row pass runs on ``h`` rows), as is the output (only the
+    ``ho`` valid rows go through the last pass). The rounding error of a float64 FFT correlation is of the order of
+    ``eps log2(Hf Wf) ||image||_2 ||template||_2`` (``1e-16 * 20 * 1000 * 100 = 2e-10`` for a 1000 x 1000 image and a
+    100 x 100 template; ~6e-14 is measured at 384 x 384 and 60 x 60), so rounding to the nearest integer is exact.
+    """
+
+    # Columns per transform call. Measured (one core, 384 x 384 image, 60 x 60 templates): ~1.05 ms a column in
+    # batches of 4-16 columns, 1.3 ms at 27 and 1.75 ms at 79, where the spectra (1.2 MB a column) spill the caches.
+    # So a batch holds about 10 MB of spectra.
+    _BATCH_BYTES = 10 * 2**20
+
+    def __init__(self, image: np.ndarray, h: int, w: int, dtype: torch.dtype) -> None:
+        """``image``: (H, W) binary; ``h, w``: template size; ``dtype``: dtype of the returned counts."""
+        self.ho, self.wo = image.shape[0] - h + 1, image.shape[1] - w + 1
+        self.hf, self.wf = _fft_shape(image.shape)
+        self.dtype = dtype
+        self.workers = torch.get_num_threads()  # follow torch's thread setting, as the direct backends do
+        self.spectrum = np.conj(sp_fft.rfft2(image.astype(np.float64), s=(self.hf, self.wf), workers=self.workers))
+        self.batch = max(1, self._BATCH_BYTES // self.spectrum.nbytes)
+
+    def __call__(self, image: torch.Tensor, templates: torch.Tensor) -> torch.Tensor:
+        """``templates``: (B, h, w) binary; returns (B, ho, wo) counts on ``templates.device`` (``image`` unused)."""
+        host = templates.cpu().numpy()
+        out = np.empty((len(host), self.ho, self.wo), dtype=np.float32 if self.dtype == torch.float32 else np.float64)
+        for start in range(0, len(host), self.batch):
+            part = host[start : start + self.batch].astype(np.float64)
+            rows = sp_fft.rfft(part, n=self.wf, axis=-1, workers=self.workers)
+            spec = sp_fft.fft(rows, n=self.hf, axis=-2, overwrite_x=True, workers=self.workers)
+            spec *= self.spectrum
+            cols = sp_fft.fft(spec, axis=-2, overwrite_x=True, norm="forward", workers=self.workers)[:, : self.ho]
+            corr = sp_fft.hfft(cols, n=self.wf, axis=-1, norm="forward", workers=self.workers)[:, :, : self.wo]
+            np.rint(corr, out=out[start : start + len(part)])
+        return torch.from_numpy(out).to(templates.device)
+
+
+# Cost model of one correlation column (one template at one angle), in seconds on one core. Measured on the
+# development machine (2-core Xeon with AVX-512 VNNI and AMX-INT8, torch 2.13, scipy 1.17, one thread; 16 columns
+# a call; square images of 64..512 px, templates of 8..130 px; medians): the direct backends cost per
+# multiply-accumulate, ``k * h w ho wo``, with k = 1.27 ps for oneDNN int8 (templates >= 45 px; AMX) and 13.1 ps for
+# float32 conv2d (templates >= 16 px; smaller ones cost more per MAC, which only favours the direct path further);
+# the FFT costs ``k_fft * Hf Wf log2(Hf Wf)`` with k_fft = 0.54 ns (0.5-0.7 ns over all sizes, the most at 512 px).
+# The crossover is where the two are equal: h w ho wo / (Hf Wf log2(Hf Wf)) = 425 (oneDNN) or 41 (conv2d).
+# Correlation alone, ms a column:
+#   384 px image,  16 px template: conv2d 0.53, FFT 1.31 (ratio 13: direct);  30 px: 1.49 vs 1.25 (44: FFT)
+#   128 px image,  30 px template: conv2d 0.133, FFT 0.127 (ratio 38.5: direct, at the crossover)
+#   384 px image,  60 px template: oneDNN 0.47, FFT 1.46 (ratio 150: direct);  130 px: 1.17 vs 1.30 (434: FFT, 10%
+#   slower there)
+#   512 px image, 130 px template: oneDNN 2.57, FFT 3.15 (ratio 525: FFT, 20% slower than direct there)
+# Whole match_fast calls, 36 angles, ms (the model's choice first): oneDNN on 384 px with 100 px templates 47 vs
+# FFT 73, 160 px FFT 63 vs 80, 200 px FFT 63 vs 87; conv2d on 128 px with 20 px 4.3 vs FFT 5.6, 40 px FFT 5.3 vs 9.0.
+# Near the crossover the two sides are within ~20%, so the exact constants matter little. On a CPU without AMX,
+# oneDNN int8 is several times slower per MAC, so there the real crossover comes earlier than modelled (the choice
+# is then slower than it could be, never different in result). Only the correlation is modelled: window sums and
+# the scoring passes cost the same on both paths.
+_DIRECT_S_PER_MAC = {"onednn-int8": 1.27e-12, "conv2d": 13.1e-12}
+_FFT_S_PER_POINT = 0.54e-9
+
+
+def _fft_is_cheaper(direct: str, image_shape: tuple[int, int], h: int, w: int) -> bool:
+    """Whether the cost model above predicts the FFT to beat the ``direct`` backend for (h, w) in an (H, W) image."""
+    ho, wo = image_shape[0] - h + 1, image_shape[1] - w + 1
+    hf, wf = _fft_shape(image_shape)
+    direct_s = _DIRECT_S_PER_MAC[direct] * h * w * ho * wo
+    fft_s = _FFT_S_PER_POINT * hf * wf * max(1.0, float(np.log2(hf * wf)))
+    return fft_s < direct_s
+
+
+def select_backend(device: torch.device, image_shape: tuple[int, int], h: int, w: int) -> str:
+    """The correlation backend :func:`match_fast` uses by default for (h, w) templates in an (H, W) image.
+
+    The fastest direct backend on ``device``, or ``"fft"`` where it is offered and the cost model above predicts
+    it to be faster.
+    """
+    backends = correlation_backends(device)
+    if "fft" in backends and _fft_is_cheaper(backends[0], image_shape, h, w):
+        return "fft"
+    return backends[0]
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -171,16 +273,17 @@ def match_fast(
 ) -> Matches:
     """Batched equivalent of :func:`match_reference` (same arguments; see the module docstring for the method).
 
-    ``backend`` picks a correlation backend by name (tests use it); by default the fastest one that works.
+    ``backend`` picks a correlation backend by name (tests use it); by default :func:`select_backend` chooses.
+    Every backend gives the same counts, so the result does not depend on the choice.
     """
     dev = torch.device(device)
-    backend = backend or correlation_backends(dev)[0]
-    correlate = _BACKENDS[backend]
     k_count, h, w = templates.shape
     n = h * w
     big, wide = image.shape
     ho, wo = big - h + 1, wide - w + 1
     z_dtype = torch.float32 if n * n <= 2**24 else torch.float64
+    backend = backend or select_backend(dev, image.shape, h, w)
+    correlate = _FFTCorrelation(image, h, w, z_dtype) if backend == "fft" else _BACKENDS[backend]
 
     # Image statistics, once: window sums (exact integers) and the per-position factor Wt / sqrt(S_w (N - S_w)).
     integral = cv2.integral(image.astype(np.float64))
@@ -223,7 +326,7 @@ def match_fast(
         ck_t = torch.from_numpy(ck).to(dev)
         cj_t = torch.from_numpy(cj).to(dev)
         rotated = torch.gather(flat_t[ck_t], 1, table[cj_t]).reshape(-1, h, w)
-        if len(ck) < chunk:  # pad so every call has one shape (oneDNN builds one kernel per shape)
+        if len(ck) < chunk and backend != "fft":  # pad so every call has one shape (oneDNN: one kernel per shape)
             rotated = torch.cat([rotated, rotated.new_zeros((chunk - len(ck), h, w))])
         s_t = rotated.reshape(rotated.shape[0], n).sum(1).to(z_dtype)[: len(ck)]
         z = correlate(image_t, rotated).reshape(rotated.shape[0], -1)[: len(ck)].to(z_dtype)

@@ -1,7 +1,9 @@
 """Reference (OpenCV loop) vs fast (batched torch) scene similarity, side by side; prints one JSON line.
 
 (a) one 60 x 60 local map x 360 rotations matched in a 200 x 200 map (Eq. 14 for one map), also per map in a
-batch of 100 maps; (b) SS_global with defaults (60 px windows, stride 20, 36 angles) on two 200 x 200 maps.
+batch of 100 maps; (b) SS_global with defaults (60 px windows, stride 20, 36 angles) on two 200 x 200 maps;
+(c) as (a) in a 384 x 384 map (the size of the real maps in tests/data/maps), with the correlation backend the cost
+model chose and, for comparison, the FFT path forced.
 Maps are seeded random boxes. Times are medians of a few runs after two warm-up runs (oneDNN builds and caches its
 int8 kernels over the first calls), in seconds. The machine may be shared, so rerun when figures look noisy.
 Run: ``.venv/bin/python perf/similarity.py``.
@@ -19,6 +21,7 @@ from collections.abc import Callable
 import numpy as np
 import torch
 
+from metrics import _matching
 from metrics.similarity import LOCAL_ANGLES, global_obstacle_map, ss_global, ss_score
 
 SEED = 20240611
@@ -56,6 +59,10 @@ def main() -> None:
     train, test = box_map(rng), box_map(rng)
     image = global_obstacle_map(train)
     maps = local_maps(rng, global_obstacle_map(test), 100)
+    # Drawn after (a) and (b)'s maps, so their figures stay comparable with earlier runs. 110 boxes keep the
+    # obstacle density of 30 boxes in 200 x 200.
+    image_c = global_obstacle_map(box_map(rng, 384, 110))
+    map_c = local_maps(rng, global_obstacle_map(box_map(rng, 384, 110)), 1)
 
     def one(method: str, device: str = "cpu", batch: np.ndarray = maps[:1]):
         return ss_score(image, batch, angles=LOCAL_ANGLES, method=method, device=device, progress=False)
@@ -66,6 +73,14 @@ def main() -> None:
     fast_100, out_fast_100 = timed(lambda: one("fast", batch=maps), 1)
     ref_b, out_ref_b = timed(lambda: ss_global(train, test, method="reference", progress=False), 1)
     fast_b, out_fast_b = timed(lambda: ss_global(train, test, progress=False), 5)
+
+    def big(method: str):
+        return ss_score(image_c, map_c, angles=LOCAL_ANGLES, method=method, progress=False)
+
+    ref_c, out_ref_c = timed(lambda: big("reference"), 1)
+    fast_c, out_fast_c = timed(lambda: big("fast"), 3)
+    angles_c = tuple(float(a) for a in LOCAL_ANGLES)
+    fft_c, out_fft_c = timed(lambda: _matching.match_fast(image_c, map_c, angles_c, backend="fft"), 3)
 
     cuda = None
     if torch.cuda.is_available():
@@ -108,6 +123,16 @@ def main() -> None:
             "n_windows": out_fast_b.n_templates,
             "ss_global": out_fast_b.score,
             "max_abs_error": float(np.abs(out_fast_b.scores - out_ref_b.scores).max()),
+        },
+        "c_one_map_360_rotations_384px": {
+            "reference_s": ref_c,
+            "fast_s": fast_c,
+            "ratio": ref_c / fast_c,
+            "fast_backend": _matching.select_backend(torch.device("cpu"), image_c.shape, 60, 60),
+            "fft_forced_s": fft_c,
+            "fft_forced_ratio": ref_c / fft_c,
+            "max_abs_error": float(np.abs(out_fast_c.scores - out_ref_c.scores).max()),
+            "fft_vs_fast_identical": bool(np.array_equal(out_fft_c.scores, out_fast_c.scores)),
         },
         "cuda": cuda,
     }
