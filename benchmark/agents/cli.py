@@ -69,7 +69,9 @@ def _cmd_select(args: argparse.Namespace) -> int:
                               progress=not args.no_progress)  # fmt: skip
     print(frame.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     best = json.loads((Path(args.agent_dir) / "config.json").read_text())["selected"]
-    print(f"model.pt <- {best['checkpoint']} (validation SR {best['validation_sr']:.2f}); last weights: model_last.pt")
+    grid = f"up to step {best['visits_up_to_step']}" if best.get("visits_up_to_step") else "of all training steps"
+    print(f"model.pt <- {best['checkpoint']} (validation SR {best['validation_sr']:.2f}), visits.npy {grid}; "
+          "last weights and full visit grid: model_last.pt, visits_last.npy")  # fmt: skip
     return 0
 
 

@@ -86,9 +86,9 @@ class DQNConfig:
     device: str = "cpu"
     """Torch device (``cuda`` when present and wanted)."""
     torch_threads: int = 1
-    """Intra-op CPU threads of torch. A run's bytes depend on the count (same count, same bytes), so the default of
-    1 reproduces on every machine; on an idle 2-core CPU, 2 trains ~1.3x faster (the updates take most of the time
-    and gain 1.35x, ``perf/train.py``)."""
+    """Intra-op CPU threads of torch. A run's bytes depend on the count (same count and CPU type, same bytes), so the
+    default of 1 does not change with the machine's core count; on an idle 2-core CPU, 2 trains ~1.3x faster (the
+    updates take most of the time and gain 1.35x, ``perf/train.py``)."""
 
 
 @dataclass(frozen=True)

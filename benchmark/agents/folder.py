@@ -66,6 +66,7 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
     out = Path(out)
     latest = out / "checkpoints" / "latest.pt"
     resumes: list[dict[str, Any]] = []
+    copies = None
     if resume and latest.exists():
         old_meta = json.loads((out / "config.json").read_text())
         old = config_to_dict(load_config(out))
@@ -77,6 +78,9 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
                 f"only {list(RESUMABLE_FIELDS)} may change"
             )
         resumes = list(old_meta.get("resumes", []))
+        # `train select` tells its own copies of model.pt / visits.npy from training's by these hashes; a resume
+        # must keep them even though it drops "selected" (a crash before the run writes model.pt leaves a copy).
+        copies = old_meta.get("selection_copies")
         changes = {k: [old.get(k), new[k]] for k in sorted(new) if old.get(k) != new[k]}
         if changes:
             step = int(torch.load(latest, weights_only=False, map_location="cpu")["global_step"])
@@ -87,6 +91,8 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
     meta = {"config": config_to_dict(config), "git_commit": _git_commit(), "package_version": package_version()}
     if resumes:
         meta["resumes"] = resumes
+    if copies is not None:
+        meta["selection_copies"] = copies
     (out / "config.json").write_text(json.dumps(meta, indent=2) + "\n")
     return resume and latest.exists()
 

@@ -47,10 +47,18 @@ def _validation_suite(folder: Path, config: Any, episodes: int, seed: int) -> Pa
     # cheap) and compare the suite hash, which covers every episode.
     with tempfile.TemporaryDirectory() as tmp:
         wanted = write_suite(Path(tmp) / "suite", f"{config.scene}-validation", [scene], episodes, seed)
-        if load_suite(wanted).suite_hash != load_suite(path).suite_hash:
+        cached = load_suite(path)
+        if load_suite(wanted).suite_hash != cached.suite_hash:
+            drawn = json.loads((path / "scenes" / config.scene / "episodes.json").read_text())["params"]["rng"][0]
+            n = cached.info["episodes_per_scene"]
+            why = (
+                f"drawn with --episodes {n} --seed {drawn}; pass those"
+                if (n, drawn) != (episodes, seed)
+                else "drawn from another version of the scene or of the episode sampler"
+            )
             raise AgentConfigError(
-                f"{str(folder)!r} holds validation runs on other episodes than --episodes {episodes} --seed {seed}; "
-                "pass the values that wrote it, or move that folder away to validate afresh"
+                f"{str(folder)!r} holds validation runs on other episodes than --episodes {episodes} --seed {seed} "
+                f"({why}), or move that folder away to validate afresh"
             )
     return path
 
@@ -115,39 +123,51 @@ def _promote(folder: Path, best: pd.Series, episodes: int, seed: int) -> None:
 
     meta_path = folder / "config.json"
     meta = json.loads(meta_path.read_text())
-    # model.pt and visits.npy are training's last output unless they are the copies a selection wrote. That is
-    # told by content, not by the "selected" entry alone: a training run resumed before a selection and ending
-    # after it writes new last weights under a config.json that already says "selected".
-    previous = meta.get("selected", {})
+    # model.pt and visits.npy are training's last outputs unless they are copies a selection wrote. That is told by
+    # content: every selection records the sha256 of the copies it writes under "selection_copies" (kept across
+    # resumes), so neither a training run that ends after a selection nor a kill at any point below makes the next
+    # selection take an old copy for the last weights.
+    copies = set(meta.get("selection_copies", []))
+    legacy = "selection_copies" not in meta and "selected" in meta  # selected before hashes were recorded
     for name, last in (("model.pt", "model_last.pt"), ("visits.npy", "visits_last.npy")):
         if not (folder / name).exists():
             continue
-        if "sha256" in previous:
-            promoted = previous["sha256"].get(name) == _sha256(folder / name)
-        else:  # selections before hashes were recorded
-            promoted = bool(previous) and (folder / last).exists()
+        promoted = (legacy and name == "model.pt" and (folder / last).exists()) or _sha256(folder / name) in copies
         if not promoted:
-            shutil.copyfile(folder / name, folder / last)
+            _atomic_copy(folder / name, folder / last)
     state = torch.load(folder / best["checkpoint"], map_location="cpu", weights_only=True)
-    weights = {k: v for k, v in state.items() if k not in ("global_step", "visits")}
-    tmp = folder / "model.pt.tmp"
-    torch.save(weights, tmp)
-    tmp.replace(folder / "model.pt")
+    staged = {"model.pt": folder / "model.pt.tmp"}
+    torch.save({k: v for k, v in state.items() if k not in ("global_step", "visits")}, staged["model.pt"])
     # Eq. 13 weights by where the agent went while learning the shipped weights, so the visit grid travels with
-    # them. Checkpoints written before step checkpoints carried it keep the grid of all training steps.
+    # them. Checkpoints written before step checkpoints carried it get the grid of all training steps.
     visits_step = None
     if "visits" in state:
-        with (folder / "visits.npy.tmp").open("wb") as f:
+        staged["visits.npy"] = folder / "visits.npy.tmp"
+        with staged["visits.npy"].open("wb") as f:
             np.save(f, state["visits"].numpy())
-        (folder / "visits.npy.tmp").replace(folder / "visits.npy")
         visits_step = int(best["step"])
-    hashes = {name: _sha256(folder / name) for name in ("model.pt", "visits.npy") if (folder / name).exists()}
+    elif (folder / "visits_last.npy").exists():
+        staged["visits.npy"] = folder / "visits.npy.tmp"
+        shutil.copyfile(folder / "visits_last.npy", staged["visits.npy"])
+    hashes = {name: _sha256(path) for name, path in staged.items()}
+    meta["selection_copies"] = sorted(copies | set(hashes.values()))
     meta["selected"] = {
         "checkpoint": best["checkpoint"], "global_step": int(best["step"]), "validation_sr": float(best["sr"]),
         "validation_episodes": episodes, "validation_seed": seed, "last_weights": "model_last.pt",
         "visits_up_to_step": visits_step, "last_visits": "visits_last.npy", "sha256": hashes,
     }  # fmt: skip
-    meta_path.write_text(json.dumps(meta, indent=2) + "\n")
+    # The record first, then the files: a kill in between leaves copies that are already known as copies.
+    tmp = folder / "config.json.tmp"
+    tmp.write_text(json.dumps(meta, indent=2) + "\n")
+    tmp.replace(meta_path)
+    for name, path in staged.items():
+        path.replace(folder / name)
+
+
+def _atomic_copy(src: Path, dst: Path) -> None:
+    tmp = dst.with_name(dst.name + ".tmp")
+    shutil.copyfile(src, tmp)
+    tmp.replace(dst)
 
 
 def _sha256(path: Path) -> str:

@@ -2,7 +2,8 @@
 
 Pixel convention of DESIGN.md section 2: row 0 is the top row, pixel (r, c) covers x in [c R, (c + 1) R) and
 y in [H_m - (r + 1) R, H_m - r R). Saved as ``visits.npy``, int64 of the scene map's shape (200 x 200 for a
-10 m scene at 0.05 m/px); it sums to the number of training steps.
+10 m scene at 0.05 m/px); it sums to the number of training steps (to the chosen checkpoint's step after
+``train select``).
 """
 
 from __future__ import annotations

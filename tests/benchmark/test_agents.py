@@ -17,10 +17,11 @@ import torch.nn.functional as F
 from benchmark.agents.cli import main as agents_main
 from benchmark.agents.config import AgentConfigError, DQNConfig, TD3Config, config_from_dict, config_to_dict
 from benchmark.agents.dqn import train_dqn
+from benchmark.agents.folder import prepare_folder
 from benchmark.agents.networks import APRec, DQNNetwork, TD3Actor, TD3Critic, init_parameters
 from benchmark.agents.policy import load_dqn_policy, load_td3_policy
 from benchmark.agents.replay import ReplayBuffer
-from benchmark.agents.select import select_checkpoint
+from benchmark.agents.select import _promote, select_checkpoint
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import DQN_ACTIONS, NavEnv
 from benchmark.observations import get_observation
@@ -381,6 +382,66 @@ def test_select_ships_the_best_checkpoint_on_validation_episodes_and_keeps_the_l
     # Other episodes than the cached runs': refused, and nothing cached is touched.
     before = (out / "validation" / "checkpoints.csv").read_bytes()
     for episodes, seed in ((3, 8), (4, 7)):
-        with pytest.raises(AgentConfigError, match=f"--episodes {episodes} --seed {seed}"):
+        with pytest.raises(AgentConfigError, match=f"--episodes {episodes} --seed {seed}") as refused:
             select_checkpoint(out, episodes=episodes, seed=seed, progress=False)
+        assert "drawn with --episodes 3 --seed 7; pass those" in str(refused.value)
     assert (out / "validation" / "checkpoints.csv").read_bytes() == before
+
+
+def _fake_agent(out: Path) -> dict[str, torch.Tensor]:
+    """An agent folder without training: config.json, last weights and grid, one checkpoint with a visit grid
+    (step 10) and one written before checkpoints carried it (step 20)."""
+    prepare_folder(out, DQNConfig(total_steps=20), resume=False)
+    torch.save({"global_step": 20}, out / "checkpoints" / "latest.pt")
+    weights = {name: torch.full((2,), value) for name, value in (("last", 3.0), ("s10", 1.0), ("s20", 2.0))}
+    torch.save({"q": {"w": weights["last"]}}, out / "model.pt")
+    np.save(out / "visits.npy", np.full((4, 4), 2, np.int64))
+    torch.save({"q": {"w": weights["s10"]}, "global_step": 10, "visits": torch.ones((4, 4), dtype=torch.int64)},
+               out / "checkpoints" / "step_00000010.pt")  # fmt: skip
+    torch.save({"q": {"w": weights["s20"]}, "global_step": 20}, out / "checkpoints" / "step_00000020.pt")
+    return weights
+
+
+def _pick(step: int) -> pd.Series:
+    return pd.Series({"step": step, "checkpoint": f"checkpoints/step_{step:08d}.pt", "sr": 0.5})
+
+
+def _w(path: Path) -> float:
+    return float(torch.load(path, weights_only=True)["q"]["w"][0])
+
+
+@pytest.mark.parametrize("killed_at", ["model.pt.tmp", "visits.npy.tmp", "config.json.tmp"])
+def test_select_keeps_the_last_outputs_through_kills_crashed_resumes_and_old_checkpoints(
+    tmp_path, monkeypatch, killed_at
+):
+    out = tmp_path / "agent"
+    _fake_agent(out)
+    # A kill while the selection writes its record or moves its copies in: the rerun keeps the last outputs.
+    real_replace = Path.replace
+
+    def killed(self: Path, target: Path) -> Path:
+        if self.name == killed_at:
+            raise KeyboardInterrupt
+        return real_replace(self, target)
+
+    monkeypatch.setattr(Path, "replace", killed)
+    with pytest.raises(KeyboardInterrupt):
+        _promote(out, _pick(10), 3, 7)
+    monkeypatch.setattr(Path, "replace", real_replace)
+    _promote(out, _pick(10), 3, 7)
+    assert (_w(out / "model.pt"), _w(out / "model_last.pt")) == (1.0, 3.0)
+    assert int(np.load(out / "visits.npy").sum()) == 16 and int(np.load(out / "visits_last.npy").sum()) == 32
+    # A resume that dies before writing model.pt leaves the selection's copy under a config without "selected".
+    prepare_folder(out, DQNConfig(total_steps=20), resume=True)
+    assert "selected" not in json.loads((out / "config.json").read_text())
+    _promote(out, _pick(10), 3, 7)
+    assert _w(out / "model_last.pt") == 3.0 and int(np.load(out / "visits_last.npy").sum()) == 32
+    # A checkpoint without a grid wins: visits.npy is the grid of all steps again, as config.json says.
+    _promote(out, _pick(20), 3, 7)
+    assert (_w(out / "model.pt"), _w(out / "model_last.pt")) == (2.0, 3.0)
+    assert np.array_equal(np.load(out / "visits.npy"), np.load(out / "visits_last.npy"))
+    assert json.loads((out / "config.json").read_text())["selected"]["visits_up_to_step"] is None
+    # Training's new last outputs after all this are still recognised as such.
+    torch.save({"q": {"w": torch.full((2,), 4.0)}}, out / "model.pt")
+    _promote(out, _pick(10), 3, 7)
+    assert (_w(out / "model.pt"), _w(out / "model_last.pt")) == (1.0, 4.0)
