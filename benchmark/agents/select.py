@@ -149,12 +149,11 @@ def _promote(folder: Path, best: pd.Series, episodes: int, seed: int) -> None:
     elif (folder / "visits_last.npy").exists():
         staged["visits.npy"] = folder / "visits.npy.tmp"
         shutil.copyfile(folder / "visits_last.npy", staged["visits.npy"])
-    hashes = {name: _sha256(path) for name, path in staged.items()}
-    meta["selection_copies"] = sorted(copies | set(hashes.values()))
+    meta["selection_copies"] = sorted(copies | {_sha256(path) for path in staged.values()})
     meta["selected"] = {
         "checkpoint": best["checkpoint"], "global_step": int(best["step"]), "validation_sr": float(best["sr"]),
         "validation_episodes": episodes, "validation_seed": seed, "last_weights": "model_last.pt",
-        "visits_up_to_step": visits_step, "last_visits": "visits_last.npy", "sha256": hashes,
+        "visits_up_to_step": visits_step, "last_visits": "visits_last.npy",
     }  # fmt: skip
     # The record first, then the files: a kill in between leaves copies that are already known as copies.
     tmp = folder / "config.json.tmp"
