@@ -82,7 +82,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--in-process", action="store_true", help="run the policy in the worker (no isolation)")
     r.add_argument("--log-map-every", type=int, default=1, help="log the local map every k-th step (0: never)")
     r.set_defaults(func=_cmd_run)
-    s = sub.add_parser("summary", help="per-scene table of a run: SR (95% CI), SPL, BARN, collision/timeout rates")
+    s = sub.add_parser("summary", help="per-scene table of a run: SR (95%% CI), SPL, BARN, collision/timeout rates")
     s.add_argument("run_dir")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=_cmd_summary)
