@@ -43,6 +43,7 @@ def build_parser() -> argparse.ArgumentParser:
     scenegen_cli.register(sub)
     similarity = scenegen_cli.register_similarity(sub)
     analysis_cli.register_similarity_run(similarity)
+    analysis_cli.register_ss_train(similarity)
     analysis_cli.register_fit(sub)
     scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)

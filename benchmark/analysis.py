@@ -6,9 +6,20 @@
   one every ``spacing`` metres travelled (step 0, then the first step at or past each multiple of ``spacing`` of
   the cumulative distance between logged poses), against the global obstacle map of the training scene
   (:func:`metrics.similarity.global_obstacle_map`, outline style by default).
-* ``ss_train``: the same for the same policy's episodes in the training scene (the run must include it).
+* ``ss_train``: the same for the same policy's episodes in the training scene: from the run itself when it ran
+  that scene, from another run (``train_run``), or from the file an agent folder ships (:func:`agent_ss_train`), so
+  a run of any suite (unseen procedural scenes, your own) can be measured against an agent's training scene.
 * ``ss_local = ss_test - ss_train`` (Eq. 15); ``ss_global`` of the scene's map against the training map
   (Eqs. 16-17); ``l1`` and ``l2`` of the two maps' difference (the paper's Discussion baselines).
+
+Degenerate local maps: a local map with no obstacle within range (or a full one) is a constant template, which
+OpenCV's ``TM_CCOEFF_NORMED`` scores 1 at every position, a "perfect match" with any training map. SS_local skips
+them by default (``degenerate="skip"``: they leave the mean) and reports their share per (policy, scene) as
+``constant_share``, a measure of openness in its own right; OpenCV's rule (``degenerate="opencv"``) stays available
+and both rules' SS_local are in every table. SS_global keeps OpenCV's rule, as the paper defines it: its
+templates are the windows of the *test* map, and an all-free window (open floor) is constant, so it scores 1 and
+counts as a perfect match; ``metrics.similarity.ss_global(..., degenerate="skip")`` leaves such windows out, and
+every result reports how many there were (``n_constant``).
 
 M_o comes from the episode's MCAP file: the logged local map's obstacle layer where the step has one, else it is
 rebuilt from that step's logged scan with :meth:`benchmark.observations.local_map.LocalMap.obstacle_map`, which
@@ -28,6 +39,7 @@ import hashlib
 import json
 import math
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -35,12 +47,17 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
+from benchmark.agents.config import DQNConfig
+from benchmark.agents.folder import load_config
+from benchmark.env import package_version
 from benchmark.errors import BenchmarkError
 from benchmark.log import read_episode
 from benchmark.observations.base import SensorFrame
 from benchmark.observations.local_map import LocalMap
 from benchmark.results import read_journal, to_frame
-from metrics.complexity import scene_complexity
+from benchmark.runner import RunConfig, run
+from metrics.complexity import scene_barn_measures, scene_complexity
+from metrics.errors import ScenebenchError
 from metrics.report import build_tables, write_report
 from metrics.similarity import (
     GLOBAL_ANGLES,
@@ -54,21 +71,38 @@ from metrics.similarity import (
     visit_weights,
 )
 from scenegen.navigability import inflate
-from scenegen.suites import Suite, load_suite
+from scenegen.suites import Suite, load_suite, write_suite
 
 __all__ = [
+    "DEGENERATE_DEFAULT",
+    "DEGENERATE_RULES",
+    "SS_TRAIN_EPISODES",
+    "SS_TRAIN_FILE",
+    "SS_TRAIN_SEED",
     "AnalysisError",
+    "agent_ss_train",
     "complexity_for_run",
     "fit_runs",
     "local_obstacle_maps",
     "read_run",
+    "read_ss_train_file",
     "sample_steps",
     "similarity_for_run",
 ]
 
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 """Bumped whenever the cached numbers would change for the same inputs."""
 N_MAX_PERCENTILE = 95.0
+DEGENERATE_RULES = ("skip", "opencv")
+DEGENERATE_DEFAULT = "skip"
+"""SS_local leaves constant local maps out by default: under OpenCV's rule a constant template scores 1, so an empty
+local map (nothing within range) would count as a perfect match and open scenes would look like the training scene
+(paper12-v0 scene j: +0.205 under OpenCV's rule, -0.063 skipping its 221 empty maps of 493)."""
+SS_TRAIN_FILE = "ss_train.json"
+SS_TRAIN_EPISODES = 100
+SS_TRAIN_SEED = 3000
+"""Fresh validation episodes of the training scene for an agent's shipped SS_train (seed 3000: not the suite's
+episodes and not the checkpoint selection's seeds 1000 and 2000)."""
 
 
 class AnalysisError(BenchmarkError, ValueError):
@@ -183,15 +217,203 @@ def _weights(agent_dir: str | Path | None, shape: tuple[int, ...], n_max: float 
     return visit_weights(counts, n_max), float(n_max)
 
 
+def _check_degenerate(degenerate: str) -> str:
+    if degenerate not in DEGENERATE_RULES:
+        raise AnalysisError(f"degenerate {degenerate!r} is unknown; use one of {list(DEGENERATE_RULES)}")
+    return degenerate
+
+
+def _group_scores(image, maps, weights, angles, coarse, device) -> dict[str, Any]:
+    """SS (Eq. 14) of one group's maps under both degenerate rules, from one matching (the rules only differ in
+    which per-map maxima enter the mean); ``skip`` is NaN when every map is constant."""
+    res = ss_score(image, maps, weights, angles, degenerate="opencv", coarse=coarse, device=device, progress=False)
+    structured = ~np.asarray(res.constant)
+    skip = float(res.scores[structured].mean()) if structured.any() else math.nan
+    return {"opencv": res.score, "skip": skip, "n": res.n_templates, "n_constant": res.n_constant}
+
+
+@dataclass(frozen=True)
+class _Matching:
+    """What every SS of one analysis shares: the training map, the weights and the matcher settings."""
+
+    train_scene: str
+    train_grid: np.ndarray
+    image: np.ndarray
+    weights: np.ndarray | None
+    n_max: float | None
+    spacing: float
+    style: str
+    angles: tuple[float, ...]
+    coarse: CoarseSearch | None
+    max_maps: int | None
+    seed: int
+    robot_radius: float
+    device: str
+
+    @property
+    def key(self) -> str:
+        # max_maps and seed enter the key of a group's cached value, not the definition of SS (see ss_train_file)
+        return _digest(self.definition(), self.image, self.weights if self.weights is not None else "unweighted",
+                       {"coarse": None if self.coarse is None else [self.coarse.step, self.coarse.keep],
+                        "max_maps": self.max_maps, "seed": self.seed})  # fmt: skip
+
+    def definition(self) -> dict[str, Any]:
+        """The settings that define the SS value (an SS_train from elsewhere must have been computed with them)."""
+        return {"v": CACHE_VERSION, "train_scene": self.train_scene, "spacing": float(self.spacing),
+                "style": self.style, "angles": [float(a) for a in self.angles],
+                "n_max": None if self.n_max is None else float(self.n_max),
+                "train_map_sha256": _digest(self.train_grid),
+                "weights_sha256": None if self.weights is None else _digest(self.weights)}  # fmt: skip
+
+    def scores(self, files: Sequence[Path]) -> dict[str, Any]:
+        maps = np.concatenate([local_obstacle_maps(f, self.spacing, self.robot_radius) for f in files])
+        if self.max_maps is not None and len(maps) > self.max_maps:
+            pick = np.sort(np.random.default_rng(self.seed).choice(len(maps), self.max_maps, replace=False))
+            maps = maps[pick]
+        return {**_group_scores(self.image, maps, self.weights, self.angles, self.coarse, self.device),
+                "episodes": len(files)}
+
+
+def _matching(train_scene: str, agent_dir, spacing, n_max, style, angles, coarse, max_maps, seed, robot_radius,
+              device) -> _Matching:  # fmt: skip
+    if not (spacing > 0 and math.isfinite(spacing)):
+        raise AnalysisError(f"--spacing {spacing!r} must be a positive distance in metres, e.g. 0.25")
+    if max_maps is not None and max_maps < 1:
+        raise AnalysisError(f"max_maps {max_maps} must be >= 1 or None")
+    suite_name, scene_id = _split_scene(train_scene)
+    try:
+        train_grid = np.asarray(load_suite(suite_name).scene(scene_id).map().grid)
+    except ScenebenchError as err:
+        raise AnalysisError(f"--train-scene {train_scene!r}: {err}") from None
+    weights, n_max_used = _weights(agent_dir, train_grid.shape, n_max)
+    return _Matching(str(train_scene), train_grid, global_obstacle_map(train_grid, style=style), weights, n_max_used,
+                     float(spacing), style, tuple(float(a) for a in angles), coarse, max_maps, seed, robot_radius,
+                     device)  # fmt: skip
+
+
+def _logged(run: Path) -> pd.DataFrame:
+    episodes = read_run(run)
+    logged = episodes[episodes["mcap"].fillna("").astype(str) != ""]
+    if logged.empty:
+        raise AnalysisError(f"run {str(run)!r} has no MCAP logs; rerun it with MCAP logging on (the default)")
+    return logged
+
+
+def _group_ss(run: Path, logged: pd.DataFrame, m: _Matching, policy: str, scene: str) -> dict[str, Any]:
+    rows = logged[(logged["policy"] == policy) & (logged["scene"] == scene)].sort_values("episode")
+    files = [run / p for p in rows["mcap"]]
+    return _cached(run / "cache" / "similarity", _digest(m.key, policy, scene, *files), lambda: m.scores(files))
+
+
+def _agent_folder(policy: str) -> Path | None:
+    kind, sep, rest = str(policy).partition(":")
+    return Path(rest) if sep and kind in ("dqn", "td3") else None
+
+
+def _is_agent(policy: str, agent_dir: Path) -> bool:
+    folder = _agent_folder(policy)
+    if folder is None:
+        return False
+    return folder.resolve() == agent_dir.resolve() or folder.name == agent_dir.name
+
+
+def read_ss_train_file(agent_dir: str | Path, definition: dict[str, Any]) -> dict[str, Any]:
+    """The SS_train an agent folder ships (``AGENT_DIR/ss_train.json``, :func:`agent_ss_train`), checked against the
+    settings of the SS it will be subtracted from.
+
+    Raises:
+        AnalysisError: no file, or one computed with other settings (training scene, spacing, style, angles, N_max,
+            training map or visit weights); the message names the command that writes a matching one.
+    """
+    path = Path(agent_dir) / SS_TRAIN_FILE
+    fix = (f"run `scenebench similarity ss-train {agent_dir}` with the same --spacing/--style/--angle-step/--n-max, "
+           f"or pass --train-run RUN_DIR holding the policy's episodes in {definition['train_scene']}")  # fmt: skip
+    try:
+        record = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise AnalysisError(f"no SS_train for agent {str(agent_dir)!r} ({path} is missing): {fix}") from None
+    except (OSError, json.JSONDecodeError) as err:
+        raise AnalysisError(f"cannot read {str(path)!r} ({err}): {fix}") from None
+    theirs = record.get("definition", {})
+    differ = sorted(k for k in definition if theirs.get(k) != definition[k])
+    if differ:
+        shown = {k: (theirs.get(k), definition[k]) for k in differ if not k.endswith("sha256") and k != "angles"}
+        raise AnalysisError(f"{path} was computed with other settings ({', '.join(differ)}; file vs now: {shown}): "
+                            f"{fix}")  # fmt: skip
+    return record
+
+
+def agent_ss_train(
+    agent_dir: str | Path,
+    *,
+    episodes: int = SS_TRAIN_EPISODES,
+    seed: int = SS_TRAIN_SEED,
+    spacing: float = 0.25,
+    n_max: float | None = None,
+    style: str = "outline",
+    angles: Sequence[float] = LOCAL_ANGLES,
+    coarse: CoarseSearch | None = None,
+    max_maps: int | None = None,
+    workers: int = 1,
+    work_dir: str | Path | None = None,
+    robot_radius: float = 0.15,
+    device: str = "cpu",
+    progress: bool = True,
+) -> dict[str, Any]:
+    """Computes the agent's SS_train once and writes it to ``AGENT_DIR/ss_train.json`` (Eq. 15's subtrahend).
+
+    The agent (``model.pt``) runs ``episodes`` validation episodes of its training scene, drawn afresh with
+    ``seed`` (never the suite's fixed episodes, which are test episodes), logged to MCAP under ``work_dir``
+    (default ``AGENT_DIR/ss_train_run``, resumable, not shipped); SS (Eq. 14) of their local maps against the
+    training scene's global map, weighted by the agent's ``visits.npy``, is recorded under both degenerate rules
+    with every setting it depends on, the episodes' hash, the weights' hash and the validation success rate.
+
+    Returns:
+        The record written.
+    """
+    agent = Path(agent_dir)
+    config = load_config(agent)
+    kind = "dqn" if isinstance(config, DQNConfig) else "td3"
+    if config.curriculum:
+        raise AnalysisError(f"agent {str(agent)!r} trained on a curriculum, which has no single training scene; "
+                            "compute SS_train from a run with --train-run")  # fmt: skip
+    train_scene = f"{config.suite}/{config.scene}"
+    # the episodes' seed draws the episodes; a --max-maps draw uses seed 0, as similarity_for_run's default
+    m = _matching(train_scene, agent, spacing, n_max, style, angles, coarse, max_maps, 0, robot_radius, device)
+    work = Path(work_dir) if work_dir is not None else agent / "ss_train_run"
+    scene = load_suite(config.suite).scene(config.scene).scene()
+    suite_dir = write_suite(work / "suite", f"{config.scene}-ss-train", [scene], episodes_per_scene=episodes,
+                            seed=seed)  # fmt: skip
+    out = work / "run"
+    run(RunConfig(suite=str(suite_dir), policy=f"{kind}:{agent}", out=out, workers=workers,
+                  resume=(out / "manifest.json").exists()), progress=progress)  # fmt: skip
+    logged = _logged(out)
+    policy = str(logged["policy"].iloc[0])
+    value = _group_ss(out, logged, m, policy, config.scene)
+    outcomes = read_run(out)["outcome"]
+    record = {
+        "format": 1, "definition": m.definition(), "score": {"opencv": value["opencv"], "skip": value["skip"]},
+        "n_maps": value["n"], "n_constant": value["n_constant"], "episodes": episodes, "seed": seed,
+        "episodes_hash": load_suite(suite_dir).suite_hash, "validation_sr": float((outcomes == "success").mean()),
+        "coarse": None if coarse is None else [coarse.step, coarse.keep], "max_maps": max_maps,
+        "model_sha256": _digest(agent / "model.pt"), "package_version": package_version(),
+    }  # fmt: skip
+    tmp = agent / f"{SS_TRAIN_FILE}.tmp"
+    tmp.write_text(json.dumps(record, indent=2) + "\n")
+    tmp.replace(agent / SS_TRAIN_FILE)
+    return record
+
+
 def similarity_for_run(
     run_dir: str | Path,
     train_scene: str = "paper12-v0/a",
     agent_dir: str | Path | None = None,
     spacing: float = 0.25,
     *,
+    train_run: str | Path | None = None,
     n_max: float | None = None,
     style: str = "outline",
-    degenerate: str = "opencv",
+    degenerate: str = DEGENERATE_DEFAULT,
     angles: Sequence[float] = LOCAL_ANGLES,
     coarse: CoarseSearch | None = None,
     max_maps: int | None = None,
@@ -202,14 +424,23 @@ def similarity_for_run(
 ) -> pd.DataFrame:
     """SS_local, SS_train, SS_global, l1 and l2 per (policy, scene) of a run; writes ``RUN_DIR/similarity.parquet``.
 
+    The run may be of any suite (the training scene's suite, another shipped suite, a split, a suite of your own).
+    SS_train (Eq. 15) of each policy comes from, in this order: the run's own episodes in the training scene; the
+    policy's episodes in the training scene in ``train_run``; for the agent of ``agent_dir``, the SS_train its
+    folder ships (:func:`agent_ss_train`, checked to have the same settings). The ``ss_train_source`` column says
+    which (``run``, ``train-run`` or ``agent-file``).
+
     Args:
         run_dir: Run folder (``scenebench run --out``), with MCAP logs.
-        train_scene: ``SUITE/SCENE`` of the agent's training scene; the run must include it.
-        agent_dir: Agent folder with ``visits.npy`` (Eq. 13 weights); None: unweighted.
+        train_scene: ``SUITE/SCENE`` of the agent's training scene.
+        agent_dir: Agent folder with ``visits.npy`` (Eq. 13 weights) and possibly ``ss_train.json``; None: unweighted.
         spacing: Distance travelled between sampled local maps, m.
+        train_run: A run folder with the policies' episodes in the training scene (for SS_train).
         n_max: N_max of Eq. 13; default: the 95th percentile of the positive visit counts.
         style: Global obstacle map style, ``outline`` or ``filled``.
-        degenerate: ``opencv`` (constant maps score 1) or ``skip`` (left out), see :func:`metrics.similarity.ss_score`.
+        degenerate: Which SS enters ``ss_test``, ``ss_train`` and ``ss_local``: ``skip`` (default: constant local maps,
+            e.g. empty ones, are left out of the mean) or ``opencv`` (they score 1, OpenCV's rule). Both rules' SS_local
+            are always in the table (``ss_local_skip``, ``ss_local_opencv``), with the constant share.
         angles: Rotations of Eq. 14, degrees.
         coarse: Opt-in approximate angle search (faster, can only under-estimate).
         max_maps: At most this many sampled maps per (policy, scene), drawn without replacement by
@@ -220,86 +451,81 @@ def similarity_for_run(
         progress: Show progress bars.
 
     Returns:
-        One row per (policy, scene): ``suite``, ``policy``, ``scene``, ``train_scene``, ``ss_test``, ``ss_train``,
-        ``ss_local``, ``ss_global``, ``l1``, ``l2``, ``n_maps``, ``n_constant``, ``n_train_maps``,
-        ``n_train_constant``, ``n_episodes``, ``weighted``, ``n_max``, ``spacing_m``.
+        One row per (policy, scene): ``suite``, ``policy``, ``scene``, ``train_scene``, ``degenerate``, ``ss_test``,
+        ``ss_train``, ``ss_local``, ``ss_local_skip``, ``ss_local_opencv``, ``constant_share`` (share of the sampled
+        local maps that are constant, e.g. empty: the scene's openness as the agent saw it), ``train_constant_share``,
+        ``ss_global``, ``l1``, ``l2``, ``n_maps``, ``n_constant``, ``n_train_maps``, ``n_train_constant``,
+        ``n_episodes``, ``ss_train_source``, ``weighted``, ``n_max``, ``spacing_m``. ``ss_local_skip`` is NaN for a
+        group whose maps are all constant.
 
     Raises:
-        AnalysisError: no MCAP logs, no episodes of a policy in the training scene, bad parameters.
+        AnalysisError: no MCAP logs, no SS_train for a policy (the message says what to run), bad parameters.
     """
     run = Path(run_dir)
-    episodes = read_run(run)
-    train_suite, train_id = _split_scene(train_scene)
+    _check_degenerate(degenerate)
     suite = _manifest_suite(run)
-    if suite.name != train_suite:
-        raise AnalysisError(
-            f"run {str(run)!r} ran suite {suite.name}, the training scene is in {train_suite}; SS_train needs the "
-            f"policy's episodes in {train_scene}, so run that suite"
-        )
-    if max_maps is not None and max_maps < 1:
-        raise AnalysisError(f"max_maps {max_maps} must be >= 1 or None")
-    train_grid = np.asarray(suite.scene(train_id).map().grid)
-    image = global_obstacle_map(train_grid, style=style)
-    weights, n_max_used = _weights(agent_dir, train_grid.shape, n_max)
-    params = {"v": CACHE_VERSION, "spacing": spacing, "style": style, "degenerate": degenerate,
-              "angles": list(map(float, angles)), "coarse": None if coarse is None else [coarse.step, coarse.keep],
-              "max_maps": max_maps, "seed": seed}  # fmt: skip
-    base_key = _digest(params, image, weights if weights is not None else "unweighted")
-    cache = run / "cache" / "similarity"
-    logged = episodes[episodes["mcap"].fillna("").astype(str) != ""]
-    if logged.empty:
-        raise AnalysisError(f"run {str(run)!r} has no MCAP logs; rerun it with MCAP logging on (the default)")
-
-    def group_ss(policy: str, scene: str) -> dict[str, Any]:
-        rows = logged[(logged["policy"] == policy) & (logged["scene"] == scene)].sort_values("episode")
-        files = [run / p for p in rows["mcap"]]
-        key = _digest(base_key, policy, scene, *files)
-
-        def compute() -> dict[str, Any]:
-            maps = np.concatenate([local_obstacle_maps(f, spacing, robot_radius) for f in files])
-            if max_maps is not None and len(maps) > max_maps:
-                pick = np.sort(np.random.default_rng(seed).choice(len(maps), max_maps, replace=False))
-                maps = maps[pick]
-            res = ss_score(image, maps, weights, angles, degenerate=degenerate, coarse=coarse, device=device,
-                           progress=False)  # fmt: skip
-            return {"score": res.score, "n": res.n_templates, "n_constant": res.n_constant, "episodes": len(files)}
-
-        return _cached(cache, key, compute)
-
+    m = _matching(train_scene, agent_dir, spacing, n_max, style, angles, coarse, max_maps, seed, robot_radius, device)
+    _, train_id = _split_scene(train_scene)
+    logged = _logged(run)
     groups = sorted({(str(p), str(s)) for p, s in zip(logged["policy"], logged["scene"], strict=True)})
-    train_of: dict[str, dict[str, Any]] = {}
-    for policy in sorted({p for p, _ in groups}):
-        if (policy, train_id) not in groups:
-            raise AnalysisError(
-                f"run {str(run)!r} has no logged episodes of policy {policy} in the training scene {train_scene}; "
-                f"SS_train needs them: run that scene too (e.g. `scenebench run --scenes {train_id},...`)"
-            )
+    train_logged, train_groups = None, set()
+    if train_run is not None:
+        train_suite = _manifest_suite(Path(train_run))
+        if f"{train_suite.name}/{train_id}" != str(train_scene):
+            raise AnalysisError(f"--train-run {str(train_run)!r} ran suite {train_suite.name}, the training scene "
+                                f"is {train_scene}; give a run of that suite")  # fmt: skip
+        train_logged = _logged(Path(train_run))
+        train_groups = set(zip(train_logged["policy"].astype(str), train_logged["scene"].astype(str), strict=True))
+
+    def train_ss(policy: str) -> tuple[dict[str, Any], str]:
+        if suite.name == m.train_scene.rpartition("/")[0] and (policy, train_id) in groups:
+            return _group_ss(run, logged, m, policy, train_id), "run"
+        if (policy, train_id) in train_groups:
+            return _group_ss(Path(train_run), train_logged, m, policy, train_id), "train-run"
+        if agent_dir is not None and _is_agent(policy, Path(agent_dir)):
+            record = read_ss_train_file(agent_dir, m.definition())
+            return {**record["score"], "n": record["n_maps"], "n_constant": record["n_constant"]}, "agent-file"
+        hint = "`scenebench similarity ss-train AGENT_DIR` and --agent AGENT_DIR" if _agent_folder(policy) else ""
+        raise AnalysisError(
+            f"no SS_train for policy {policy}: run {str(run)!r} has no logged episodes of it in the training scene "
+            f"{train_scene}; pass "
+            f"--train-run RUN_DIR with them (e.g. `scenebench run --suite {m.train_scene.rpartition('/')[0]} --scenes "
+            f"{train_id} --policy {policy} --out RUN_DIR`){' or ' + hint if hint else ''}"
+        )
+
+    train_of = {policy: train_ss(policy) for policy in sorted({p for p, _ in groups})}
+    cache = run / "cache" / "similarity"
+    train_grid = m.train_grid
     rows = []
     for policy, scene in tqdm(groups, desc="similarity", unit="group", disable=not progress):
-        if policy not in train_of:
-            train_of[policy] = group_ss(policy, train_id)
-        test = group_ss(policy, scene)
+        test = _group_ss(run, logged, m, policy, scene)
+        train, source = train_of[policy]
         test_grid = np.asarray(suite.scene(scene).map().grid)
         glob = _cached(cache, _digest("global", CACHE_VERSION, train_grid, test_grid),
                        lambda g=test_grid: {"score": ss_global(train_grid, g, angles=GLOBAL_ANGLES, device=device,
                                                                progress=False).score})  # fmt: skip
         same = test_grid.shape == train_grid.shape
-        train = train_of[policy]
+        local = {rule: test[rule] - train[rule] for rule in DEGENERATE_RULES}
         rows.append({"suite": suite.name, "policy": policy, "scene": scene, "train_scene": str(train_scene),
-                     "ss_test": test["score"], "ss_train": train["score"], "ss_local": test["score"] - train["score"],
-                     "ss_global": glob["score"], "l1": l1_norm(train_grid, test_grid) if same else math.nan,
+                     "degenerate": degenerate, "ss_test": test[degenerate], "ss_train": train[degenerate],
+                     "ss_local": local[degenerate], "ss_local_skip": local["skip"],
+                     "ss_local_opencv": local["opencv"], "constant_share": test["n_constant"] / test["n"],
+                     "train_constant_share": train["n_constant"] / train["n"], "ss_global": glob["score"],
+                     "l1": l1_norm(train_grid, test_grid) if same else math.nan,
                      "l2": l2_norm(train_grid, test_grid) if same else math.nan, "n_maps": test["n"],
                      "n_constant": test["n_constant"], "n_train_maps": train["n"],
                      "n_train_constant": train["n_constant"], "n_episodes": test["episodes"],
-                     "weighted": weights is not None, "n_max": math.nan if n_max_used is None else n_max_used,
-                     "spacing_m": float(spacing)})  # fmt: skip
+                     "ss_train_source": source, "weighted": m.weights is not None,
+                     "n_max": math.nan if m.n_max is None else m.n_max, "spacing_m": float(spacing)})  # fmt: skip
     table = pd.DataFrame(rows)
     table.to_parquet(run / "similarity.parquet", index=False)
     return table
 
 
 def complexity_for_run(run_dir: str | Path, robot_radius: float = 0.15) -> pd.DataFrame:
-    """Complexity measures (:mod:`metrics.complexity`) per scene of a run, over the episodes it ran.
+    """Complexity measures (:mod:`metrics.complexity`) per scene of a run, over the episodes it ran: the project's
+    own variants and BARN's five exactly (``barn_*``, in cells, on BARN's c-space with the robot radius rounded up to
+    whole cells, along BARN's A* path of each episode).
 
     Start and goal cells are the pixels holding the episodes' (x, y) (DESIGN.md section 2), as for the runner's
     optimal length; the inflated grid uses ``robot_radius`` (m) like the runner.
@@ -321,7 +547,9 @@ def complexity_for_run(run_dir: str | Path, robot_radius: float = 0.15) -> pd.Da
         starts = [cell(*fixed[e].start[:2]) for e in used]
         goals = [cell(*fixed[e].goal) for e in used]
         values = scene_complexity(grid, inflate(grid, robot_radius, res), starts, goals, resolution=res)
-        rows.append({"suite": suite.name, "scene": scene, **values})
+        rho = math.ceil(robot_radius / res - 1e-9)  # BARN's footprint reaches rho whole cells beyond the centre cell
+        barn = scene_barn_measures(grid, starts, goals, rho)
+        rows.append({"suite": suite.name, "scene": scene, **values, **barn})
     return pd.DataFrame(rows)
 
 
@@ -334,6 +562,7 @@ def fit_runs(
     n_boot: int = 1000,
     bins: int = 9,
     robot_radius: float = 0.15,
+    degenerate: str = DEGENERATE_DEFAULT,
 ) -> Path:
     """Gathers runs, their similarity and complexity, fits SR against them and writes the report.
 
@@ -345,6 +574,8 @@ def fit_runs(
         n_boot: Bootstrap resamples.
         bins: Bins of the binned view.
         robot_radius: Robot radius of the complexity measures, m.
+        degenerate: Which SS_local to fit, ``skip`` (constant local maps left out, the default) or ``opencv``; a
+            table written by ``similarity run`` holds both (``ss_local_skip``, ``ss_local_opencv``).
 
     Returns:
         Path of ``report.html``.
@@ -366,6 +597,13 @@ def fit_runs(
                 " for each, or pass --similarity FILE"
             )
         sim = pd.concat([pd.read_parquet(r / "similarity.parquet") for r in runs], ignore_index=True)
+    _check_degenerate(degenerate)
+    column = f"ss_local_{degenerate}"
+    if column in sim:
+        sim = sim.assign(ss_local=sim[column], degenerate=degenerate)
+    elif "n_constant" in sim:  # written by an older `similarity run`, whose ss_local used OpenCV's rule only
+        raise AnalysisError(f"the similarity table has no {column!r} column (written by an older scenebench); rerun "
+                            "`scenebench similarity run RUN_DIR --train-scene SUITE/SCENE`")  # fmt: skip
     cx = pd.concat([complexity_for_run(r, robot_radius) for r in runs], ignore_index=True)
     cx = cx.groupby("scene", as_index=False).first()
     tables = build_tables(episodes, sim, cx, seed=seed, n_boot=n_boot, bins=bins)

@@ -7,30 +7,45 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from benchmark.analysis import AnalysisError, fit_runs, similarity_for_run
+from benchmark.analysis import (
+    DEGENERATE_DEFAULT,
+    DEGENERATE_RULES,
+    SS_TRAIN_EPISODES,
+    SS_TRAIN_SEED,
+    AnalysisError,
+    agent_ss_train,
+    fit_runs,
+    similarity_for_run,
+)
 from metrics.similarity import CoarseSearch
 
-__all__ = ["register_fit", "register_similarity_run"]
+__all__ = ["register_fit", "register_similarity_run", "register_ss_train"]
+
+
+def _angles(step: int) -> tuple[int, ...]:
+    if step < 1 or 360 % step:
+        raise AnalysisError(f"--angle-step {step} must divide 360 (1, 2, 5, 10, ...)")
+    return tuple(range(step, 361, step))
 
 
 def _cmd_similarity_run(args: argparse.Namespace) -> int:
-    if args.angle_step < 1 or 360 % args.angle_step:
-        raise AnalysisError(f"--angle-step {args.angle_step} must divide 360 (1, 2, 5, 10, ...)")
     table = similarity_for_run(
         args.run_dir,
         args.train_scene,
         args.agent,
         args.spacing,
+        train_run=args.train_run,
         n_max=args.n_max,
         style=args.style,
         degenerate=args.degenerate,
-        angles=tuple(range(args.angle_step, 361, args.angle_step)),
+        angles=_angles(args.angle_step),
         coarse=CoarseSearch() if args.coarse else None,
         max_maps=args.max_maps,
         seed=args.seed,
         device=args.device,
     )
-    cols = ["policy", "scene", "ss_local", "ss_test", "ss_train", "ss_global", "l1", "l2", "n_maps"]
+    cols = ["policy", "scene", "ss_local", "ss_local_opencv", "constant_share", "ss_test", "ss_train", "ss_global",
+            "l1", "l2", "n_maps"]  # fmt: skip
     print(table[cols].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
     print(f"\nwrote {Path(args.run_dir) / 'similarity.parquet'}")
     return 0
@@ -42,11 +57,15 @@ def register_similarity_run(similarity_subparsers: argparse._SubParsersAction) -
     p = similarity_subparsers.add_parser("run", help="SS_local, SS_global, l1, l2 per (policy, scene) of a run")
     p.add_argument("run_dir", help="run folder (scenebench run --out), with MCAP logs")
     p.add_argument("--train-scene", required=True, help="training scene SUITE/SCENE, e.g. paper12-v0/a")
-    p.add_argument("--agent", default=None, help="agent folder with visits.npy (Eq. 13 weights); default unweighted")
+    p.add_argument("--agent", default=None,
+                   help="agent folder: visits.npy (Eq. 13 weights) and its ss_train.json; default unweighted")
+    p.add_argument("--train-run", default=None,
+                   help="run folder with the policies' episodes in the training scene (SS_train, Eq. 15)")
     p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between local maps (default 0.25)")
     p.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13 (default: 95th pct of visit counts)")
     p.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
-    p.add_argument("--degenerate", choices=("opencv", "skip"), default="opencv", help="constant local maps")
+    p.add_argument("--degenerate", choices=DEGENERATE_RULES, default=DEGENERATE_DEFAULT,
+                   help="constant (e.g. empty) local maps: skip them (default) or score them 1 (OpenCV's rule)")
     p.add_argument("--angle-step", type=int, default=1, help="rotation step of Eq. 14, degrees (default 1)")
     p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
     p.add_argument("--max-maps", type=int, default=None, help="at most this many maps per (policy, scene)")
@@ -56,8 +75,53 @@ def register_similarity_run(similarity_subparsers: argparse._SubParsersAction) -
     return p
 
 
+def _cmd_ss_train(args: argparse.Namespace) -> int:
+    record = agent_ss_train(
+        args.agent_dir,
+        episodes=args.episodes,
+        seed=args.seed,
+        spacing=args.spacing,
+        n_max=args.n_max,
+        style=args.style,
+        angles=_angles(args.angle_step),
+        coarse=CoarseSearch() if args.coarse else None,
+        max_maps=args.max_maps,
+        workers=args.workers,
+        device=args.device,
+    )
+    score = record["score"]
+    print(f"SS_train {score['skip']:.4f} (constant maps skipped), {score['opencv']:.4f} (OpenCV's rule) from "
+          f"{record['n_maps']} local maps ({record['n_constant']} constant) of {record['episodes']} episodes; "
+          f"validation SR {record['validation_sr']:.3f}")  # fmt: skip
+    print(f"wrote {Path(args.agent_dir) / 'ss_train.json'}")
+    return 0
+
+
+def register_ss_train(similarity_subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``similarity ss-train AGENT_DIR`` (the SS_train an agent folder ships) to the ``similarity`` subparsers."""
+    p = similarity_subparsers.add_parser(
+        "ss-train", help="compute the SS_train an agent ships (Eq. 15), from fresh episodes in its training scene"
+    )
+    p.add_argument("agent_dir", help="agent folder (scenebench train --out)")
+    p.add_argument("--episodes", type=int, default=SS_TRAIN_EPISODES,
+                   help=f"validation episodes in the training scene (default {SS_TRAIN_EPISODES})")
+    p.add_argument("--seed", type=int, default=SS_TRAIN_SEED,
+                   help=f"seed of those episodes, never the suite's (default {SS_TRAIN_SEED})")
+    p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between local maps (default 0.25)")
+    p.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13 (default: 95th pct of visit counts)")
+    p.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
+    p.add_argument("--angle-step", type=int, default=1, help="rotation step of Eq. 14, degrees (default 1)")
+    p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
+    p.add_argument("--max-maps", type=int, default=None, help="at most this many maps (default all)")
+    p.add_argument("--workers", type=int, default=1, help="runner workers (default 1)")
+    p.add_argument("--device", default="cpu", help="torch device of the matcher (cpu, cuda)")
+    p.set_defaults(func=_cmd_ss_train)
+    return p
+
+
 def _cmd_fit(args: argparse.Namespace) -> int:
-    page = fit_runs(args.run_dirs, args.similarity, args.out, seed=args.seed, n_boot=args.n_boot, bins=args.bins)
+    page = fit_runs(args.run_dirs, args.similarity, args.out, seed=args.seed, n_boot=args.n_boot, bins=args.bins,
+                    degenerate=args.degenerate)  # fmt: skip
     print(f"wrote {page}")
     return 0
 
@@ -71,5 +135,7 @@ def register_fit(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
     p.add_argument("--n-boot", type=int, default=1000, help="bootstrap resamples (default 1000)")
     p.add_argument("--bins", type=int, default=9, help="bins of the binned view (default 9, as the paper)")
+    p.add_argument("--degenerate", choices=DEGENERATE_RULES, default=DEGENERATE_DEFAULT,
+                   help="which SS_local to fit: constant local maps skipped (default) or OpenCV's rule")
     p.set_defaults(func=_cmd_fit)
     return p

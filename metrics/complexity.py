@@ -1,4 +1,13 @@
-"""Scene complexity: BARN's five measures (Perille et al. 2020, "Benchmarking Metric Ground Navigation") and more.
+"""Scene complexity: the project's own continuous variants of BARN's five measures, scene measures, and BARN's own.
+
+The five measures of BARN (Perille et al. 2020, "Benchmarking Metric Ground Navigation") exist here twice:
+
+* :func:`barn_measures` (with :func:`barn_c_space` and :func:`barn_path`, from :mod:`metrics.barn`): exactly as
+  BARN's released code computes them, in cells, on BARN's square-inflated configuration space along the path
+  BARN's A* plans; equal to BARN's code on its 300 worlds. Reported as ``barn_<name>`` (:data:`BARN_COLUMNS`).
+* :func:`scene_complexity` below: the project's own variants (names ending in ``_m`` are in metres), continuous in
+  angle and range, defined next. They differ from BARN's in ray count, range cap, map border, cell-edge vs
+  cell-centre distances and path planner; :mod:`metrics.barn`'s docstring lists every difference.
 
 All measures are taken on the robot-*inflated* grid (the configuration space of the robot's centre: a cell is
 blocked when the robot's disc centred there would touch an obstacle; the caller inflates, e.g. with
@@ -36,16 +45,22 @@ import numpy as np
 from scipy import ndimage
 from scipy.sparse.csgraph import dijkstra
 
+from metrics.barn import BARN_MEASURES, barn_c_space, barn_measures, barn_path
 from metrics.errors import MetricsError
 from metrics.paths import grid_graph
 
 __all__ = [
+    "BARN_COLUMNS",
     "COMPLEXITY_MEASURES",
+    "barn_c_space",
+    "barn_measures",
+    "barn_path",
     "characteristic_dimension",
     "dispersion",
     "distance_map",
     "obstacle_count",
     "ray_lengths",
+    "scene_barn_measures",
     "scene_complexity",
     "shortest_path_cells",
     "tortuosity",
@@ -63,7 +78,9 @@ COMPLEXITY_MEASURES = (
     "narrowest_passage_m",
     "optimal_length_m",
 )
-"""Names of the per-scene measures :func:`scene_complexity` returns (BARN's five first)."""
+"""Names of the per-scene measures :func:`scene_complexity` returns (the variants of BARN's five first)."""
+BARN_COLUMNS = tuple(f"barn_{name}" for name in BARN_MEASURES)
+"""Names of the per-scene averages :func:`scene_barn_measures` returns: BARN's five, exactly, in cells."""
 
 
 def _grid(grid: np.ndarray, name: str) -> np.ndarray:
@@ -281,3 +298,43 @@ def scene_complexity(
     steps = [np.hypot(*np.diff(p, axis=0).T).sum() * resolution for p in paths]
     out["optimal_length_m"] = float(np.mean(steps))
     return {k: out[k] for k in (*COMPLEXITY_MEASURES, "n_paths")}
+
+
+def scene_barn_measures(
+    grid: np.ndarray,
+    starts: Sequence[tuple[int, int]] | np.ndarray,
+    goals: Sequence[tuple[int, int]] | np.ndarray,
+    robot_radius_cells: int,
+    dispersion_radius: int = 3,
+) -> dict[str, float]:
+    """BARN's five measures (:func:`barn_measures`) of one scene, averaged over its episodes' BARN paths.
+
+    Per episode: the path BARN's A* plans (:func:`barn_path`) on BARN's configuration space of ``grid``
+    (:func:`barn_c_space`) from the start cell to the goal cell, then BARN's path averages. BARN rates a world by one
+    path; a scene with several episodes gets the mean over the episodes whose ends are free in BARN's (square)
+    configuration space and joined by a BARN path (``barn_n_paths`` says how many).
+
+    Args:
+        grid: (H, W) raw occupancy grid, 1 = obstacle.
+        starts: (E, 2) start cells (row, col).
+        goals: (E, 2) goal cells (row, col).
+        robot_radius_cells: BARN's ``rho``, cells (BARN: 2 cells of 0.15 m; a 0.15 m robot on a 0.05 m grid: 3).
+        dispersion_radius: BARN's dispersion radius, cells (3, as BARN's own run).
+
+    Returns:
+        ``{name: value}`` for every name of :data:`BARN_COLUMNS` (NaN when no episode has a BARN path) and
+        ``barn_n_paths``.
+    """
+    c_space = barn_c_space(_grid(grid, "grid").astype(np.uint8), robot_radius_cells)
+    starts = np.asarray(starts, dtype=np.int64).reshape(-1, 2)
+    goals = np.asarray(goals, dtype=np.int64).reshape(-1, 2)
+    rows = []
+    for s, g in zip(starts, goals, strict=True):
+        if c_space[tuple(s)] or c_space[tuple(g)] or tuple(s) == tuple(g):
+            continue  # BARN's square footprint is larger than the disc the episode's ends were drawn for
+        path = barn_path(c_space, tuple(s), tuple(g))
+        if len(path) >= 2:
+            rows.append(barn_measures(c_space, path, dispersion_radius))
+    out = {f"barn_{k}": float(np.mean([r[k] for r in rows])) if rows else math.nan for k in BARN_MEASURES}
+    out["barn_n_paths"] = float(len(rows))
+    return out

@@ -9,7 +9,8 @@ Input tables:
 
 * episodes: one row per episode: ``policy``, ``scene``, ``outcome`` (``benchmark.results`` columns).
 * similarity: one row per (policy, scene): ``ss_local`` and optionally ``ss_global``, ``l1``, ``l2``, ...
-* complexity: one row per ``scene`` with the :data:`metrics.complexity.COMPLEXITY_MEASURES` columns (optional).
+* complexity: one row per ``scene`` with the :data:`metrics.complexity.COMPLEXITY_MEASURES` columns (the project's
+  variants) and/or the :data:`metrics.complexity.BARN_COLUMNS` (BARN's five exactly), optional.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from metrics import plots
-from metrics.complexity import COMPLEXITY_MEASURES
+from metrics.complexity import BARN_COLUMNS, COMPLEXITY_MEASURES
 from metrics.errors import MetricsError
 from metrics.stats import (
     binned,
@@ -31,19 +32,25 @@ from metrics.stats import (
     correlations,
     difficulty_ranking,
     glm_fit,
+    quasi_glm_fit,
     spread_trend,
     success_rates,
 )
 
-__all__ = ["FLOAT_FORMAT", "PLOTS", "SIMILARITY_PREDICTORS", "TABLES", "build_tables", "write_report"]
+__all__ = ["FLOAT_FORMAT", "PLOTS", "SIMILARITY_PREDICTORS", "TABLES", "TIERS", "build_tables", "findings",
+           "write_report"]
 
 FLOAT_FORMAT = "{:.6g}"
 """How the HTML prints floats (6 significant digits); the CSV and Parquet files hold full precision."""
-SIMILARITY_PREDICTORS = ("ss_local", "ss_global", "l1", "l2")
+SIMILARITY_PREDICTORS = ("ss_local", "ss_global", "l1", "l2", "constant_share")
+"""Per (policy, scene) predictors of the similarity table (``constant_share``: the share of the policy's local maps
+in the scene with no structure, a measure of openness as the agent saw it)."""
 TABLES = (
     "points", "per_scene", "correlations", "glm", "binned", "spread", "comparison", "ranking", "complexity",
 )  # fmt: skip
 """Tables of the report, in the order the HTML shows them."""
+TIERS = (("easy", 0.8), ("medium", 0.5), ("hard", 0.0))
+"""Difficulty tiers by (fitted) SR, as :func:`metrics.stats.difficulty_ranking` defaults them."""
 PLOTS = {
     "sr_vs_ss_local_by_policy": "SR vs SS_local, coloured by policy (paper Fig. simulation a)",
     "sr_vs_ss_local_by_scene": "SR vs SS_local, coloured by scene (Fig. simulation b)",
@@ -98,7 +105,7 @@ def build_tables(
     if points.empty:
         raise MetricsError("no (policy, scene) of the episodes has a similarity row; compute similarity for the run")
     cx = pd.DataFrame({"scene": sorted(points["scene"].unique())}) if complexity is None else complexity.copy()
-    cx_cols = [c for c in COMPLEXITY_MEASURES if c in cx]
+    cx_cols = [c for c in (*COMPLEXITY_MEASURES, *BARN_COLUMNS) if c in cx]
     points = points.merge(cx[["scene", *cx_cols]], on="scene", how="left")
     outcome = [c for c in ("outcome", "success") if c in episodes]
     ep = episodes[["policy", "scene", *outcome]].merge(
@@ -109,14 +116,15 @@ def build_tables(
     cx_preds = [c for c in cx_cols if _usable(points, c)]
     corr_rows = []
     for c in sim_preds + cx_preds:
-        corr_rows.append({"predictor": c, **correlations(points[c], points["sr"], n_boot=n_boot, seed=seed)})
+        corr_rows.append({"predictor": c, **correlations(points[c], points["sr"], n_boot=n_boot, seed=seed,
+                                                         groups=points["scene"])})  # fmt: skip
     sets: dict[str, list[str]] = {c: [c] for c in sim_preds + cx_preds}
     if "ss_local" in sim_preds:
         for c in cx_preds:
             sets[f"ss_local+{c}"] = ["ss_local", c]
         if "ss_global" in sim_preds:
             sets["ss_local+ss_global"] = ["ss_local", "ss_global"]
-    glm = glm_fit(ep, ["ss_local"]).table() if "ss_local" in sim_preds else glm_fit(ep, []).table()
+    glm = _glm_table(ep.dropna(subset=["ss_local"]), ["ss_local"] if "ss_local" in sim_preds else [])
     per_scene = (
         points.groupby("scene")
         .agg(
@@ -133,9 +141,7 @@ def build_tables(
     ranking = difficulty_ranking(episodes[episodes["scene"].isin(points["scene"])])
     if not comparison.empty:  # the best predictor set's fitted SR next to the pooled one
         best = comparison.loc[0, "predictor"]
-        fitted = ep.assign(p=glm_fit(ep, sets[best], standardise=True).predict(ep)).groupby("scene")["p"].mean()
-        ranking["fitted_sr"] = ranking["scene"].map(fitted).astype(np.float64)
-        ranking["fitted_by"] = best
+        ranking = _fitted_ranking(ranking, ep.dropna(subset=sets[best]), sets[best], best)
     return {
         "points": points,
         "per_scene": per_scene,
@@ -147,6 +153,67 @@ def build_tables(
         "ranking": ranking,
         "complexity": cx,
     }
+
+
+def _glm_table(ep: pd.DataFrame, predictors: list[str]) -> pd.DataFrame:
+    """The scene-level fit (:func:`metrics.stats.quasi_glm_fit`) with the episode-level Wald interval beside it, which
+    counts every episode as an independent observation of its scene's predictor (shown to say what it overstates)."""
+    table = quasi_glm_fit(ep, predictors).table()
+    naive = glm_fit(ep, predictors)
+    table["episode_low"], table["episode_high"] = naive.low, naive.high
+    return table
+
+
+def _fitted_ranking(ranking: pd.DataFrame, ep: pd.DataFrame, predictors: list[str], name: str) -> pd.DataFrame:
+    """Adds the best set's fitted SR per scene (mean over its episodes) with the scene-level fit's interval (at the
+    scene's mean linear predictor), and whether the interval lies within one tier (``tier_sure``)."""
+    fit = quasi_glm_fit(ep, predictors, standardise=True)
+    lo, hi = fit.predict_interval(ep.groupby("scene")[predictors].mean().reset_index())
+    scenes = sorted(ep["scene"].unique())
+    fitted = ep.assign(p=fit.predict(ep)).groupby("scene")["p"].mean()
+    out = ranking.copy()
+    out["fitted_sr"] = out["scene"].map(fitted).astype(np.float64)
+    out["fitted_low"] = out["scene"].map(dict(zip(scenes, lo, strict=True))).astype(np.float64)
+    out["fitted_high"] = out["scene"].map(dict(zip(scenes, hi, strict=True))).astype(np.float64)
+    out["fitted_by"] = name
+    bands = sorted(TIERS, key=lambda t: -t[1])
+
+    def tier(v: float) -> str:
+        return next((n for n, threshold in bands if v >= threshold), bands[-1][0])
+
+    out["tier_sure"] = [tier(a) == tier(b) if np.isfinite(a) and np.isfinite(b) else False
+                        for a, b in zip(out["fitted_low"], out["fitted_high"], strict=True)]  # fmt: skip
+    return out
+
+
+def findings(tables: Mapping[str, pd.DataFrame]) -> list[str]:
+    """Plain sentences of what the tables say about SS_local and the best predictor, with their uncertainty."""
+    out = []
+    glm = tables["glm"].set_index("term")
+    if "ss_local" in glm.index:
+        g = glm.loc["ss_local"]
+        unit = "per (policy, scene) point" if "+" in str(g["unit"]) else f"per {g['unit']}"
+        trend = "rises" if g["estimate"] > 0 else "falls"
+        verdict = ("the interval includes 0: these data do not show that success depends on SS_local"
+                   if g["includes_zero"] else f"the interval excludes 0: success {trend} with SS_local")
+        out.append(f"GLM slope of SS_local: {g['estimate']:.3g}, 95 % interval [{g['low']:.3g}, {g['high']:.3g}] "
+                   f"(quasi-binomial, {int(g['n_units'])} units {unit}, {int(g['n_groups'])} scenes, dispersion "
+                   f"{g['dispersion']:.3g}, t with {g['df']:.0f} df); {verdict}. The episode-level interval, which "
+                   f"ignores scene-level variation, would be [{g['episode_low']:.3g}, {g['episode_high']:.3g}].")
+    corr = tables["correlations"]
+    for _, r in corr[corr["predictor"] == "ss_local"].iterrows():
+        zero = r["spearman_low"] <= 0 <= r["spearman_high"]
+        out.append(f"Spearman of SR with SS_local: {r['spearman']:.3g} [{r['spearman_low']:.3g}, "
+                   f"{r['spearman_high']:.3g}] over {int(r['n'])} points in {int(r['n_groups'])} scenes (scenes "
+                   f"resampled); {'includes 0' if zero else 'excludes 0'}.")  # fmt: skip
+    comp = tables["comparison"]
+    if not comp.empty:
+        b = comp.iloc[0]
+        zero = b["cv_spearman_low"] <= 0 <= b["cv_spearman_high"]
+        out.append(f"Best predictor set under leave-one-scene-out: {b['predictor']} (CV deviance explained "
+                   f"{b['cv_deviance_explained']:.3g}, CV Spearman {b['cv_spearman']:.3g} [{b['cv_spearman_low']:.3g}, "
+                   f"{b['cv_spearman_high']:.3g}], {'includes 0' if zero else 'excludes 0'}).")  # fmt: skip
+    return out
 
 
 def _draw(tables: Mapping[str, pd.DataFrame], out: Path) -> dict[str, Path]:
@@ -190,6 +257,9 @@ def write_report(tables: Mapping[str, pd.DataFrame], out: str | Path, title: str
         ".tbl{border-collapse:collapse;font-size:12px}.tbl td,.tbl th{padding:2px 6px;border-bottom:1px solid #ddd}"
         "img{max-width:100%}</style></head><body>",
         f"<h1>{html.escape(title)}</h1>",
+        "<h2>findings</h2><ul id='findings'>",
+        *[f"<li>{html.escape(line)}</li>" for line in findings(tables)],
+        "</ul>",
     ]
     for stem, caption in PLOTS.items():
         data = base64.b64encode(files[stem].read_bytes()).decode()

@@ -6,6 +6,7 @@ import math
 import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -22,6 +23,7 @@ __all__ = [
     "correlations",
     "difficulty_ranking",
     "glm_fit",
+    "quasi_glm_fit",
     "spread_trend",
     "success_rates",
     "wilson_interval",
@@ -115,6 +117,13 @@ class GlmFit:
         deviance_explained: ``1 - deviance / null_deviance`` (NaN when the null deviance is 0).
         n: Number of episodes.
         standardise: (mean, std) per predictor when predictors were z-scored before fitting, else None.
+        dispersion: The dispersion phi the standard errors are scaled by (1: binomial, :func:`glm_fit`).
+        df: Degrees of freedom of the t quantile of the intervals (inf: the normal quantile, :func:`glm_fit`).
+        unit: Columns of the units the fit counted as observations (``()``: episodes).
+        n_units: Number of units (episodes for :func:`glm_fit`).
+        n_groups: Number of independent groups (scenes) behind the units (0 when not known).
+        cov: (p, p) covariance of ``params`` as the intervals use it (scaled by ``dispersion``), or None.
+        quantile: The quantile q of the intervals ``params +- q bse``.
     """
 
     terms: tuple[str, ...]
@@ -127,16 +136,36 @@ class GlmFit:
     deviance_explained: float
     n: int
     standardise: tuple[tuple[float, float], ...] | None = None
+    dispersion: float = 1.0
+    df: float = math.inf
+    unit: tuple[str, ...] = ()
+    n_units: int = 0
+    n_groups: int = 0
+    cov: np.ndarray | None = None
+    quantile: float = Z95
 
     def predict(self, frame: pd.DataFrame) -> np.ndarray:
         """P(success) for each row of ``frame`` (which holds the predictor columns)."""
         x = _design(frame, self.terms[1:], self.standardise)
         return scipy.special.expit(x @ self.params)
 
+    def predict_interval(self, frame: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
+        """(low, high) of P(success) per row: ``expit(x b +- q sqrt(x V x'))`` with V = ``cov`` (NaN without it)."""
+        x = _design(frame, self.terms[1:], self.standardise)
+        if self.cov is None:
+            nan = np.full(len(x), np.nan)
+            return nan, nan
+        eta = x @ self.params
+        se = np.sqrt(np.einsum("ij,jk,ik->i", x, self.cov, x))
+        return scipy.special.expit(eta - self.quantile * se), scipy.special.expit(eta + self.quantile * se)
+
     def table(self) -> pd.DataFrame:
-        """Coefficients as a table: term, estimate, se, low, high."""
+        """Coefficients as a table: term, estimate, se, low, high, includes_zero, dispersion, df, unit, n_units,
+        n_groups."""
         return pd.DataFrame({"term": self.terms, "estimate": self.params, "se": self.bse, "low": self.low,
-                             "high": self.high})  # fmt: skip
+                             "high": self.high, "includes_zero": (self.low <= 0) & (self.high >= 0),
+                             "dispersion": self.dispersion, "df": self.df, "unit": "+".join(self.unit) or "episode",
+                             "n_units": self.n_units or self.n, "n_groups": self.n_groups})  # fmt: skip
 
 
 def _design(frame: pd.DataFrame, predictors: Sequence[str], standardise=None) -> np.ndarray:
@@ -186,13 +215,134 @@ def glm_fit(episodes: pd.DataFrame, predictors: Sequence[str], z: float = Z95, s
                   1 - dev / null if null > 0 else math.nan, len(y), scale)  # fmt: skip
 
 
-def _bootstrap(stat, x: np.ndarray, y: np.ndarray, n_boot: int, seed: int, level: float) -> tuple[float, float]:
+# ----------------------------------------------------------------------------------------------------------------
+# Uncertainty at the level where a predictor lives. A per-scene predictor (SS_local of a (policy, scene), a
+# complexity measure of a scene) is one value for all episodes of its unit, and scenes differ in more ways than the
+# predictor captures: episodes of one scene are not independent observations of it. The episode-level GLM above
+# then reports intervals that are far too narrow (the shipped agent's overdispersion is 4.8 at 20 episodes per scene
+# and 22.8 at 100). The functions below fit on units, estimate the dispersion and resample scenes.
+
+
+def _units(episodes: pd.DataFrame, predictors: Sequence[str], group: str, points_by: Sequence[str]) -> list[str]:
+    """The unit a predictor set lives on: ``group`` when every predictor is constant within each group (a per-scene
+    measure), else ``points_by`` (a per-(policy, scene) measure)."""
+    if all(episodes.groupby(group)[c].nunique(dropna=False).max() <= 1 for c in predictors):
+        return [group]
+    return list(dict.fromkeys([*points_by, group]))
+
+
+def quasi_glm_fit(
+    episodes: pd.DataFrame,
+    predictors: Sequence[str],
+    group: str = "scene",
+    points_by: Sequence[str] = ("policy", "scene"),
+    level: float = 0.95,
+    standardise: bool = False,
+) -> GlmFit:
+    """Quasi-binomial GLM (logit link) of success counts per unit, with the dispersion estimated.
+
+    The episodes are summed into units (successes of trials): per ``group`` (scene) when every predictor is constant
+    within a group, else per ``points_by`` point. The binomial GLM on the units has the episode-level GLM's
+    estimates; its covariance is scaled by the dispersion ``phi = max(1, X^2 / (n_units - p))`` (Pearson's X^2 of
+    the unit fit; never below 1, so the interval is never narrower than the binomial one), and the intervals use
+    Student's t with ``n_groups - p`` degrees of freedom, because groups (scenes) are the independent units of the
+    study: ``b +- t_{n_groups - p} sqrt(phi) se_binomial``. In simulated studies with a null per-scene predictor and
+    scene-level random effects this holds the nominal level (tests/metrics/test_stats.py), where the episode-level
+    Wald interval excludes 0 far too often.
+
+    Args:
+        episodes: Episode table with ``outcome``/``success``, ``group``, ``points_by`` and predictor columns.
+        predictors: Predictor columns (none: intercept only).
+        group: Column of the independent units (scenes).
+        points_by: Columns of one point of a per-point predictor.
+        level: Interval coverage.
+        standardise: z-score the predictors (over episodes, as :func:`glm_fit`) first.
+
+    Returns:
+        The fit, with ``dispersion``, ``df`` (degrees of freedom of the t quantile), ``unit`` (the unit columns),
+        ``n_units`` and ``n_groups`` set; ``deviance`` and ``null_deviance`` are the episode-level ones, comparable
+        with :func:`glm_fit`'s. NaN intervals when there are no more groups than coefficients.
+    """
+    _columns(episodes, [group, *points_by, *predictors], "episode table")
+    y = _success(episodes)
+    if len(y) == 0:
+        raise MetricsError("episode table is empty; fit needs at least one episode")
+    if not np.isfinite(episodes[list(predictors)].to_numpy(dtype=np.float64)).all():
+        raise MetricsError(f"predictors {list(predictors)} hold NaN or inf; drop those rows first")
+    scale = None
+    if standardise and predictors:
+        x = episodes[list(predictors)].to_numpy(dtype=np.float64)
+        sd = x.std(axis=0)
+        scale = tuple((float(m), float(s) if s > 0 else 1.0) for m, s in zip(x.mean(axis=0), sd, strict=True))
+    unit = _units(episodes, predictors, group, points_by)
+    frame = episodes[[*unit, *predictors]].assign(_y=y)
+    agg = frame.groupby(unit, sort=True).agg(
+        successes=("_y", "sum"), trials=("_y", "size"), **{c: (c, "first") for c in predictors}
+    ).reset_index()  # fmt: skip
+    x = _design(agg, predictors, scale)
+    counts = np.column_stack([agg["successes"], agg["trials"] - agg["successes"]]).astype(np.float64)
+    with warnings.catch_warnings():  # separation and rank deficiency are expected on small tables
+        warnings.simplefilter("ignore")
+        res = sm.GLM(counts, x, family=sm.families.Binomial()).fit()
+    params, p = np.asarray(res.params), x.shape[1]
+    n_units, n_groups = len(agg), int(agg[group].nunique())
+    df_units = n_units - p
+    dispersion = max(1.0, float(res.pearson_chi2) / df_units) if df_units > 0 else math.nan
+    bse = np.asarray(res.bse) * math.sqrt(dispersion)
+    df = n_groups - p
+    t = float(scipy.stats.t.ppf(0.5 + level / 2, df)) if df > 0 else math.nan
+    prob = scipy.special.expit(_design(episodes, predictors, scale) @ params)
+    dev = _binomial_deviance(y, prob)
+    null = _binomial_deviance(y, np.full_like(y, y.mean()))
+    return GlmFit(("const", *predictors), params, bse, params - t * bse, params + t * bse, dev, null,
+                  1 - dev / null if null > 0 else math.nan, len(y), scale, dispersion, float(df), tuple(unit),
+                  n_units, n_groups, np.asarray(res.cov_params()) * dispersion, t)  # fmt: skip
+
+
+def _resamples(n: int, groups: np.ndarray | None, n_boot: int, seed: int) -> list[np.ndarray]:
+    """Index arrays of ``n_boot`` bootstrap resamples of n points: of points, or of whole ``groups`` (every point of a
+    drawn group, as often as it is drawn). Resamples of equal size come stacked as one (n_boot, m) array."""
     rng = np.random.default_rng(seed)
-    n = len(x)
-    values = np.empty(n_boot)
-    for i in range(n_boot):
-        idx = rng.integers(0, n, n)
-        values[i] = stat(x[idx], y[idx])
+    if groups is None:
+        return [rng.integers(0, n, (n_boot, n))]
+    _, inverse = np.unique(np.asarray(groups), return_inverse=True)
+    members = [np.flatnonzero(inverse == g) for g in range(inverse.max() + 1)]
+    draws = rng.integers(0, len(members), (n_boot, len(members)))
+    if len({len(m) for m in members}) == 1:
+        return [np.stack(members)[draws].reshape(n_boot, -1)]
+    return [np.concatenate([members[g] for g in row])[None, :] for row in draws]
+
+
+def _rows_pearson(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    a = a - a.mean(axis=1, keepdims=True)
+    b = b - b.mean(axis=1, keepdims=True)
+    den = np.sqrt((a * a).sum(axis=1) * (b * b).sum(axis=1))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(den > 0, (a * b).sum(axis=1) / np.where(den > 0, den, 1), np.nan)
+
+
+def _rows_spearman(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Spearman's rho of each row pair (average ranks for ties, as scipy.stats.spearmanr)."""
+    return _rows_pearson(scipy.stats.rankdata(a, axis=1), scipy.stats.rankdata(b, axis=1))
+
+
+def _rows_kendall(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Kendall's tau-b of each row pair (as scipy.stats.kendalltau): (C - D) / sqrt((n0 - n1)(n0 - n2))."""
+    out = np.empty(len(a))
+    iu = np.triu_indices(a.shape[1], 1)
+    n0 = len(iu[0])
+    for i in range(0, len(a), 64):  # 64 rows of n^2 pairs at a time bound the memory
+        sa = np.sign(a[i : i + 64, :, None] - a[i : i + 64, None, :])[:, iu[0], iu[1]]
+        sb = np.sign(b[i : i + 64, :, None] - b[i : i + 64, None, :])[:, iu[0], iu[1]]
+        den = np.sqrt((n0 - (sa == 0).sum(axis=1)) * (n0 - (sb == 0).sum(axis=1)).astype(np.float64))
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out[i : i + 64] = np.where(den > 0, (sa * sb).sum(axis=1) / np.where(den > 0, den, 1), np.nan)
+    return out
+
+
+def _bootstrap(stat, x: np.ndarray, y: np.ndarray, n_boot: int, seed: int, level: float,
+               groups: np.ndarray | None = None) -> tuple[float, float]:  # fmt: skip
+    values = np.concatenate([stat(x[idx], y[idx]) for idx in _resamples(len(x), groups, n_boot, seed)])
     values = values[np.isfinite(values)]
     if len(values) == 0:
         return (math.nan, math.nan)
@@ -206,11 +356,14 @@ def correlations(
     n_boot: int = 2000,
     seed: int = 0,
     level: float = 0.95,
+    groups: Sequence[Any] | np.ndarray | None = None,
 ) -> dict[str, float]:
     """Pearson, Spearman and Kendall (tau-b) correlations of y with x; the rank ones with bootstrap intervals.
 
-    The bootstrap resamples (x, y) pairs ``n_boot`` times with ``numpy.random.default_rng(seed)`` and reports the
-    percentile interval at ``level``; resamples where a coefficient is undefined (a constant resample) are dropped.
+    The bootstrap resamples ``n_boot`` times with ``numpy.random.default_rng(seed)`` and reports the percentile
+    interval at ``level``; resamples where a coefficient is undefined (a constant resample) are dropped. It resamples
+    whole ``groups`` when given (scenes: the points of one scene share everything the scene does that the predictor
+    does not capture, so they are not independent), else (x, y) pairs.
 
     Args:
         x: (n,) predictor values, e.g. SS_local per (policy, scene).
@@ -218,17 +371,21 @@ def correlations(
         n_boot: Bootstrap resamples.
         seed: Seed of the resampling generator.
         level: Interval coverage.
+        groups: (n,) group label of each point (e.g. its scene); None: points are independent.
 
     Returns:
         ``pearson``, ``pearson_p``, ``spearman``, ``spearman_p``, ``spearman_low``, ``spearman_high``, ``kendall``,
-        ``kendall_p``, ``kendall_low``, ``kendall_high``, ``n``.
+        ``kendall_p``, ``kendall_low``, ``kendall_high``, ``n``, ``n_groups``.
     """
     xa, ya = np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64)
     if xa.shape != ya.shape or xa.ndim != 1:
         raise MetricsError(f"x and y must be 1-D of one length, got shapes {xa.shape} and {ya.shape}")
     keep = np.isfinite(xa) & np.isfinite(ya)
     xa, ya = xa[keep], ya[keep]
-    out: dict[str, float] = {"n": float(len(xa))}
+    ga = None if groups is None else np.asarray(groups)[keep]
+    if ga is not None and len(ga) != len(xa):
+        raise MetricsError(f"groups must have one label per point, got {len(np.asarray(groups))} for {len(keep)}")
+    out: dict[str, float] = {"n": float(len(xa)), "n_groups": float(len(xa) if ga is None else len(set(ga)))}
     if len(xa) < 3 or np.ptp(xa) == 0 or np.ptp(ya) == 0:
         for k in ("pearson", "spearman", "kendall"):
             out.update({k: math.nan, f"{k}_p": math.nan})
@@ -238,14 +395,8 @@ def correlations(
         warnings.simplefilter("ignore")
         pr, sr_, kt = scipy.stats.pearsonr(xa, ya), scipy.stats.spearmanr(xa, ya), scipy.stats.kendalltau(xa, ya)
 
-        def rho(a, b):
-            return scipy.stats.spearmanr(a, b).statistic
-
-        def tau(a, b):
-            return scipy.stats.kendalltau(a, b).statistic
-
-        s_lo, s_hi = _bootstrap(rho, xa, ya, n_boot, seed, level)
-        k_lo, k_hi = _bootstrap(tau, xa, ya, n_boot, seed, level)
+        s_lo, s_hi = _bootstrap(_rows_spearman, xa, ya, n_boot, seed, level, ga)
+        k_lo, k_hi = _bootstrap(_rows_kendall, xa, ya, n_boot, seed, level, ga)
     out.update(pearson=float(pr.statistic), pearson_p=float(pr.pvalue), spearman=float(sr_.statistic),
                spearman_p=float(sr_.pvalue), spearman_low=s_lo, spearman_high=s_hi, kendall=float(kt.statistic),
                kendall_p=float(kt.pvalue), kendall_low=k_lo, kendall_high=k_hi)  # fmt: skip
@@ -325,7 +476,8 @@ def compare_predictors(
     taken on the held-out episodes (the null model is the training folds' pooled SR; probabilities clipped by
     :data:`PROB_CLIP`), so it is negative when a predictor generalises worse than the pooled rate. ``cv_spearman`` is
     the Spearman correlation between held-out predicted and observed SR per ``points_by`` point, with a bootstrap
-    interval over points (:func:`correlations`).
+    interval that resamples whole ``group`` values (scenes) when ``group`` is one of ``points_by``
+    (:func:`correlations`).
 
     Args:
         episodes: Episode table with ``outcome``/``success``, the ``group`` and ``points_by`` columns and every
@@ -364,7 +516,8 @@ def compare_predictors(
         d_model = _binomial_deviance(y[ok], pred[ok])
         d_null = _binomial_deviance(y[ok], null[ok])
         pts = data.loc[ok, list(points_by)].assign(y=y[ok], p=pred[ok]).groupby(list(points_by))[["y", "p"]].mean()
-        corr = correlations(pts["p"].to_numpy(), pts["y"].to_numpy(), n_boot=n_boot, seed=seed)
+        corr = correlations(pts["p"].to_numpy(), pts["y"].to_numpy(), n_boot=n_boot, seed=seed,
+                            groups=pts.index.get_level_values(group) if group in points_by else None)
         rows.append({"predictor": name, "terms": " + ".join(cols), "k": len(cols),
                      "deviance_explained": full.deviance_explained,
                      "cv_deviance_explained": 1 - d_model / d_null if d_null > 0 else math.nan,

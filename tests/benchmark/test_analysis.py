@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import json
+import shutil
 import time
 
 import numpy as np
@@ -11,6 +13,7 @@ import pytest
 
 from benchmark.analysis import (
     AnalysisError,
+    agent_ss_train,
     complexity_for_run,
     fit_runs,
     local_obstacle_maps,
@@ -23,11 +26,13 @@ from benchmark.log import read_episode
 from benchmark.observations.base import SensorFrame
 from benchmark.observations.local_map import LocalMap
 from benchmark.runner import RunConfig, run
+from metrics.complexity import barn_c_space, barn_measures, barn_path
 from metrics.errors import ScenebenchError
-from metrics.similarity import CoarseSearch, global_obstacle_map, ss_score
+from metrics.similarity import CoarseSearch, global_obstacle_map, ss_score, visit_weights
 from scenegen.cli import register_similarity
-from scenegen.suites import load_suite
+from scenegen.suites import DATA_DIR, load_suite
 
+AGENT = DATA_DIR / "agents" / "dqn-local-map-a"
 FAST = {"angles": tuple(range(30, 361, 30)), "max_maps": 6, "progress": False}
 
 
@@ -83,11 +88,18 @@ def test_similarity_for_run_matches_ss_score_and_is_cached(tiny_run) -> None:
     assert (tiny_run / "similarity.parquet").exists()
     suite = load_suite("paper12-v0")
     image = global_obstacle_map(np.asarray(suite.scene("a").map().grid))
-    maps = np.concatenate([local_obstacle_maps(p) for p in sorted((tiny_run / "mcap" / "j").glob("*.mcap"))])
-    if len(maps) > 6:
-        maps = maps[np.sort(np.random.default_rng(0).choice(len(maps), 6, replace=False))]
-    ref = ss_score(image, maps, angles=FAST["angles"], progress=False)
-    assert row.loc["j", "ss_test"] == pytest.approx(ref.score, abs=1e-9)
+    def sampled(scene: str) -> np.ndarray:  # the maps the run's group holds: all, then 6 drawn with seed 0
+        maps = np.concatenate([local_obstacle_maps(p) for p in sorted((tiny_run / "mcap" / scene).glob("*.mcap"))])
+        if len(maps) > 6:
+            maps = maps[np.sort(np.random.default_rng(0).choice(len(maps), 6, replace=False))]
+        return maps
+
+    skip = ss_score(image, sampled("j"), angles=FAST["angles"], progress=False, degenerate="skip")
+    assert row.loc["j", "ss_test"] == pytest.approx(skip.score, abs=1e-9)  # constant maps skipped by default
+    assert row.loc["j", "constant_share"] == pytest.approx(skip.n_constant / skip.n_templates)
+    opencv = {s: ss_score(image, sampled(s), angles=FAST["angles"], progress=False).score for s in "aj"}
+    assert row.loc["j", "ss_local_opencv"] == pytest.approx(opencv["j"] - opencv["a"], abs=1e-9)
+    assert (table["ss_train_source"] == "run").all() and (table["degenerate"] == "skip").all()
     t0 = time.perf_counter()
     again = similarity_for_run(tiny_run, "paper12-v0/a", **FAST)
     assert time.perf_counter() - t0 < max(first / 3, 1.0)
@@ -104,10 +116,81 @@ def test_similarity_needs_the_training_scene_and_a_suite_scene(tiny_run) -> None
         similarity_for_run(tiny_run, "a", **FAST)
 
 
+@pytest.fixture(scope="module")
+def heldout_run(tmp_path_factory):
+    """The straight policy on two unseen procedural-v0 test scenes (another suite than the training scene's)."""
+    out = tmp_path_factory.mktemp("heldout") / "straight"
+    run(RunConfig(suite="procedural-v0", scenes=("test-000", "test-001"), episodes=2, policy="straight", out=out,
+                  isolate=False), progress=False)  # fmt: skip
+    return out
+
+
+def test_a_run_of_another_suite_takes_ss_train_from_a_training_run(tiny_run, heldout_run) -> None:
+    with pytest.raises(AnalysisError, match="--train-run") as err:
+        similarity_for_run(heldout_run, "paper12-v0/a", **FAST)
+    assert "\n" not in str(err.value)
+    own = similarity_for_run(tiny_run, "paper12-v0/a", **FAST).set_index("scene")
+    table = similarity_for_run(heldout_run, "paper12-v0/a", train_run=tiny_run, **FAST)
+    assert sorted(table["scene"]) == ["test-000", "test-001"] and (table["suite"] == "procedural-v0").all()
+    assert (table["ss_train_source"] == "train-run").all()
+    # SS_train is the same group of the same run's maps as when that run is analysed on its own
+    assert table["ss_train"].tolist() == pytest.approx([own.loc["a", "ss_test"]] * 2, abs=1e-12)
+    np.testing.assert_allclose(table["ss_local"], table["ss_test"] - table["ss_train"])
+    with pytest.raises(AnalysisError, match="ran suite procedural-v0"):
+        similarity_for_run(tiny_run, "paper12-v0/a", train_run=heldout_run, **FAST)
+
+
+def test_an_agent_ships_its_ss_train_and_a_held_out_run_uses_it(tmp_path) -> None:
+    agent = tmp_path / "agent"
+    shutil.copytree(AGENT, agent, ignore=shutil.ignore_patterns("validation", "*.csv", "model_last.pt", "ss_train*"))
+    settings = {"angles": FAST["angles"], "max_maps": FAST["max_maps"]}
+    record = agent_ss_train(agent, episodes=2, seed=5, work_dir=tmp_path / "work", progress=False, **settings)
+    assert json.loads((agent / "ss_train.json").read_text()) == record
+    assert record["definition"]["train_scene"] == "paper12-v0/a" and record["episodes"] == 2
+    # recomputed from scratch: the validation run's maps (6 drawn with seed 0), Eq. 13 weights at N_max = the 95th
+    # percentile of the positive visit counts, SS (Eq. 14) under both rules
+    files = sorted((tmp_path / "work" / "run" / "mcap").rglob("*.mcap"))
+    maps = np.concatenate([local_obstacle_maps(f) for f in files])
+    maps = maps[np.sort(np.random.default_rng(0).choice(len(maps), 6, replace=False))] if len(maps) > 6 else maps
+    counts = np.load(agent / "visits.npy")
+    weights = visit_weights(counts, float(np.percentile(counts[counts > 0], 95)))
+    image = global_obstacle_map(np.asarray(load_suite("paper12-v0").scene("a").map().grid))
+    ref = ss_score(image, maps, weights, FAST["angles"], progress=False)
+    assert record["score"]["opencv"] == pytest.approx(ref.score, abs=1e-9)
+    assert record["n_maps"] == len(maps) and record["n_constant"] == ref.n_constant
+
+    heldout = tmp_path / "heldout"
+    run(RunConfig(suite="procedural-v0", scenes=("test-002",), episodes=1, policy=f"dqn:{agent}", out=heldout),
+        progress=False)  # fmt: skip
+    table = similarity_for_run(heldout, "paper12-v0/a", agent, progress=False, **settings)
+    assert table["ss_train_source"].tolist() == ["agent-file"]
+    assert table["ss_train"].iloc[0] == pytest.approx(record["score"]["skip"])
+    assert table["ss_local"].iloc[0] == pytest.approx(table["ss_test"].iloc[0] - record["score"]["skip"])
+    with pytest.raises(AnalysisError, match=r"other settings .*spacing") as err:
+        similarity_for_run(heldout, "paper12-v0/a", agent, 0.5, progress=False, **settings)
+    assert "scenebench similarity ss-train" in str(err.value)
+    (agent / "ss_train.json").unlink()
+    with pytest.raises(AnalysisError, match=r"ss_train\.json is missing"):
+        similarity_for_run(heldout, "paper12-v0/a", agent, progress=False, **settings)
+
+
 def test_fit_writes_the_report_and_the_cli_reports_errors_in_one_line(tiny_run, tmp_path, capsys) -> None:
     similarity_for_run(tiny_run, "paper12-v0/a", **FAST)
     cx = complexity_for_run(tiny_run)
     assert sorted(cx["scene"]) == ["a", "j"] and (cx["tortuosity"] >= 1).all()
+    # BARN's five: BARN's path on BARN's c-space (radius 0.15 m = 3 cells of 0.05 m) per episode, then the mean
+    scene = load_suite("paper12-v0").scene("a")
+    c_space = barn_c_space(np.asarray(scene.map().grid), 3)
+    per_episode = []
+    for e in scene.episodes()[:2]:
+        start = (int((10 - e.start[1]) / 0.05), int(e.start[0] / 0.05))
+        goal = (int((10 - e.goal[1]) / 0.05), int(e.goal[0] / 0.05))
+        if not (c_space[start] or c_space[goal]):
+            per_episode.append(barn_measures(c_space, barn_path(c_space, start, goal)))
+    row = cx.set_index("scene").loc["a"]
+    assert row["barn_n_paths"] == len(per_episode) > 0
+    for name in per_episode[0]:
+        assert row[f"barn_{name}"] == pytest.approx(np.mean([m[name] for m in per_episode]), abs=1e-9)
     page = fit_runs([tiny_run], out=tmp_path / "report", n_boot=20)
     assert page.exists() and (tmp_path / "report" / "tables" / "comparison.csv").exists()
     parser = _parser()

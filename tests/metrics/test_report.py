@@ -70,3 +70,31 @@ def test_interval_bounds_a_rounding_error_past_their_estimate_still_plot(tmp_pat
     path = plots.plot_sr_vs_ss_local(points, "policy", tmp_path / "p.png")
     assert path.stat().st_size > 1000
     assert (plots._interval_err(points) >= 0).all()
+
+
+def test_glm_table_is_the_scene_level_fit_and_the_findings_say_whether_it_includes_0() -> None:
+    from metrics.report import findings
+    from metrics.stats import glm_fit, quasi_glm_fit
+
+    episodes, sim, cx = synthetic_tables()
+    for shuffle in (False, True):  # a real relation, then SS_local shuffled across points (no relation)
+        s = sim.assign(ss_local=np.random.default_rng(1).permutation(sim["ss_local"])) if shuffle else sim
+        tables = build_tables(episodes, s, cx, n_boot=50)
+        row = tables["glm"].set_index("term").loc["ss_local"]
+        ep = episodes.merge(s[["policy", "scene", "ss_local"]], on=["policy", "scene"])
+        ref = quasi_glm_fit(ep, ["ss_local"])
+        assert (row["low"], row["high"], row["dispersion"]) == (ref.low[1], ref.high[1], ref.dispersion)
+        assert (row["episode_low"], row["episode_high"]) == tuple(glm_fit(ep, ["ss_local"]).low[1:2]) + tuple(
+            glm_fit(ep, ["ss_local"]).high[1:2])  # fmt: skip
+        assert row["n_groups"] == 6 and row["unit"] == "policy+scene"
+        first = findings(tables)[0]
+        assert ("do not show" in first) == bool(row["low"] <= 0 <= row["high"]), first
+        assert f"{row['dispersion']:.3g}" in first and "6 scenes" in first
+    assert not build_tables(episodes, sim, cx, n_boot=50)["glm"].set_index("term").loc["ss_local", "includes_zero"]
+
+
+def test_barn_columns_enter_the_predictor_comparison() -> None:
+    episodes, sim, cx = synthetic_tables()
+    cx = cx.assign(barn_average_visibility=np.arange(6.0), barn_dispersion=[3.0, 1, 4, 1, 5, 9])
+    comparison = build_tables(episodes, sim, cx, n_boot=20)["comparison"]
+    assert {"barn_average_visibility", "barn_dispersion", "ss_local+barn_dispersion"} <= set(comparison["predictor"])

@@ -17,6 +17,7 @@ from metrics.stats import (
     correlations,
     difficulty_ranking,
     glm_fit,
+    quasi_glm_fit,
     spread_trend,
     success_rates,
     wilson_interval,
@@ -125,3 +126,74 @@ def test_difficulty_ranking_orders_scenes_by_pooled_success_with_tiers() -> None
     assert (r.loc[0, "sr_low"], r.loc[0, "sr_high"]) == pytest.approx(wilson_interval(9, 10))
     fitted = difficulty_ranking(ep, fitted=pd.Series({"x": 0.1, "y": 0.9, "z": 0.6}))
     assert fitted["scene"].tolist() == ["y", "z", "x"]
+
+
+def _study(rng: np.random.Generator, scenes: int = 12, episodes: int = 20, sigma: float = 1.0) -> pd.DataFrame:
+    """One synthetic study: per-scene SR from a scene random effect only; the predictor is unrelated noise."""
+    x = rng.normal(size=scenes)
+    p = 1 / (1 + np.exp(-(1.0 + rng.normal(0, sigma, scenes))))
+    k = rng.binomial(episodes, p)
+    rows = [{"policy": "agent", "scene": f"s{s}", "x": x[s], "success": int(e < k[s])}
+            for s in range(scenes) for e in range(episodes)]  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def test_scene_level_intervals_hold_their_level_under_a_null_predictor_where_episode_level_ones_fail() -> None:
+    # 200 studies of 12 scenes x 20 episodes whose SR varies between scenes (logit random effect, sd 1) but not with
+    # the predictor: a 95 % interval should exclude 0 in about 5 % of them.
+    rng = np.random.default_rng(2026)
+    quasi = episode = spearman = 0
+    for _ in range(200):
+        study = _study(rng)
+        q = quasi_glm_fit(study, ["x"])
+        quasi += not (q.low[1] <= 0 <= q.high[1])
+        e = glm_fit(study, ["x"])
+        episode += not (e.low[1] <= 0 <= e.high[1])
+        pts = success_rates(study).merge(study.groupby("scene", as_index=False)["x"].first(), on="scene")
+        c = correlations(pts["x"], pts["sr"], n_boot=500, groups=pts["scene"])
+        spearman += not (c["spearman_low"] <= 0 <= c["spearman_high"])
+    assert quasi / 200 <= 0.08
+    assert spearman / 200 <= 0.08
+    assert episode / 200 > 0.2  # the episode-level Wald interval, which counts episodes as independent, fails
+
+
+def test_quasi_glm_equals_the_binomial_fit_on_unit_counts_scaled_by_pearsons_chi2() -> None:
+    study = _study(np.random.default_rng(3), scenes=15, episodes=30, sigma=1.5)
+    fit = quasi_glm_fit(study, ["x"])
+    agg = study.groupby("scene").agg(k=("success", "sum"), n=("success", "size"), x=("x", "first"))
+    k, n = agg["k"].to_numpy(), agg["n"].to_numpy()
+    ref = sm.GLM(np.column_stack([k, n - k]), sm.add_constant(agg["x"].to_numpy()),
+                 family=sm.families.Binomial()).fit()  # fmt: skip
+    p = ref.predict()
+    phi = np.sum((k - n * p) ** 2 / (n * p * (1 - p))) / (15 - 2)  # Pearson's X^2 over its degrees of freedom
+    assert phi > 1  # overdispersed, so the floor at 1 does not apply
+    assert fit.dispersion == pytest.approx(phi)
+    np.testing.assert_allclose(fit.params, ref.params, rtol=1e-8)
+    np.testing.assert_allclose(fit.bse, ref.bse * np.sqrt(phi), rtol=1e-8)
+    t = scipy.stats.t.ppf(0.975, 15 - 2)
+    np.testing.assert_allclose(fit.high - fit.params, t * ref.bse * np.sqrt(phi), rtol=1e-8)
+    assert (fit.unit, fit.n_units, fit.n_groups) == (("scene",), 15, 15)
+    # the episode-level estimates are the same; only their uncertainty differs
+    np.testing.assert_allclose(glm_fit(study, ["x"]).params, fit.params, rtol=1e-6)
+
+
+def test_quasi_glm_counts_per_point_units_for_a_per_policy_predictor() -> None:
+    study = _study(np.random.default_rng(4))
+    two = pd.concat([study, study.assign(policy="other", x=study["x"] * 2 + 1)], ignore_index=True)
+    per_point = quasi_glm_fit(two, ["x"])
+    assert (per_point.unit, per_point.n_units, per_point.n_groups, per_point.df) == (("policy", "scene"), 24, 12, 10)
+    per_scene = quasi_glm_fit(two.assign(x=two.groupby("scene")["x"].transform("first")), ["x"])
+    assert (per_scene.unit, per_scene.n_units) == (("scene",), 12)
+
+
+def test_scene_bootstrap_keeps_a_scene_together() -> None:
+    # one label per point is the pair bootstrap itself
+    assert correlations(X, Y, n_boot=300, seed=5, groups=np.arange(len(X))) == {
+        **correlations(X, Y, n_boot=300, seed=5), "n_groups": float(len(X))}  # fmt: skip
+    # a scene seen three times (three identical points) is drawn as one: Spearman's rho is the same on the tripled
+    # data, so the interval is the same as on one point per scene
+    tripled = correlations(np.repeat(X, 3), np.repeat(Y, 3), n_boot=300, seed=5, groups=np.repeat(np.arange(10), 3))
+    once = correlations(X, Y, n_boot=300, seed=5)
+    assert (tripled["spearman_low"], tripled["spearman_high"]) == pytest.approx(
+        (once["spearman_low"], once["spearman_high"]))  # fmt: skip
+    assert tripled["n_groups"] == 10
