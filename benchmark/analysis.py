@@ -38,6 +38,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -182,6 +183,11 @@ def _digest(*parts: Any) -> str:
     return h.hexdigest()
 
 
+def _file_sha256(path: Path) -> str:
+    with open(path, "rb") as fh:
+        return hashlib.file_digest(fh, "sha256").hexdigest()
+
+
 def _cached(cache: Path, key: str, compute) -> dict[str, Any]:
     path = cache / f"{key}.json"
     if path.exists():
@@ -258,7 +264,8 @@ class _Matching:
                         "max_maps": self.max_maps, "seed": self.seed})  # fmt: skip
 
     def definition(self) -> dict[str, Any]:
-        """The settings that define the SS value (an SS_train from elsewhere must have been computed with them)."""
+        """The settings that define the SS value (an SS_train from elsewhere must have been computed with them); the
+        ``*_sha256`` entries are SHA-256 digests over the array's shape, dtype and bytes."""
         return {"v": CACHE_VERSION, "train_scene": self.train_scene, "spacing": float(self.spacing),
                 "style": self.style, "angles": [float(a) for a in self.angles],
                 "n_max": None if self.n_max is None else float(self.n_max),
@@ -396,10 +403,12 @@ def agent_ss_train(
         "n_maps": value["n"], "n_constant": value["n_constant"], "episodes": episodes, "seed": seed,
         "episodes_hash": load_suite(suite_dir).suite_hash, "validation_sr": float((outcomes == "success").mean()),
         "coarse": None if coarse is None else [coarse.step, coarse.keep], "max_maps": max_maps,
-        "model_sha256": _digest(agent / "model.pt"), "package_version": package_version(),
+        "model_sha256": _file_sha256(agent / "model.pt"), "package_version": package_version(),
     }  # fmt: skip
+    # one line per list of numbers (the 360 angles), so the file stays readable
+    text = re.sub(r"\[([^\[\]{}\"]*)\]", lambda g: f"[{' '.join(g.group(1).split())}]", json.dumps(record, indent=2))
     tmp = agent / f"{SS_TRAIN_FILE}.tmp"
-    tmp.write_text(json.dumps(record, indent=2) + "\n")
+    tmp.write_text(text + "\n")
     tmp.replace(agent / SS_TRAIN_FILE)
     return record
 

@@ -107,6 +107,7 @@ of the five measures. The two sets give different numbers and cannot be swapped:
 
 from __future__ import annotations
 
+import heapq
 import math
 
 import numpy as np
@@ -339,15 +340,17 @@ def barn_path(
     g: dict[tuple[int, int], float] = {s: 0.0}
     f: dict[tuple[int, int], float] = {s: 0.0}
     parent: dict[tuple[int, int], tuple[int, int]] = {}
-    open_list: list[tuple[int, int]] = [s]
+    # BARN scans its open list for the first node with the smallest f. The list keeps insertion order (an update
+    # changes a node in place), so that node is the smallest (f, insertion index): a heap of those with stale entries
+    # skipped gives the same order in O(log n) instead of O(n) per pop.
+    heap: list[tuple[float, int, tuple[int, int]]] = [(0.0, 0, s)]
+    order: dict[tuple[int, int], int] = {s: 0}
     in_open = {s}
     closed: set[tuple[int, int]] = set()
-    while open_list:
-        best = 0
-        for i in range(1, len(open_list)):  # the first node with the smallest f
-            if f[open_list[i]] < f[open_list[best]]:
-                best = i
-        cur = open_list.pop(best)
+    while heap:
+        f_cur, _, cur = heapq.heappop(heap)
+        if cur not in in_open or f_cur != f[cur]:
+            continue  # an entry an update superseded
         in_open.discard(cur)
         closed.add(cur)
         if cur == e:
@@ -384,11 +387,13 @@ def barn_path(
                     g[child] = child_g
                     heur = math.sqrt((child[0] - e[0]) ** 2 + (child[1] - e[1]) ** 2)
                     f[child] = child_g + heur + penalty
+                    heapq.heappush(heap, (f[child], order[child], child))
             else:
                 parent[child] = cur
                 g[child] = child_g
                 f[child] = child_g + 0 + penalty  # (BARN) "child.g + child.f + penalty" with child.f == 0: no h
-                open_list.append(child)
+                order[child] = len(order)
+                heapq.heappush(heap, (f[child], order[child], child))
                 in_open.add(child)
     return np.zeros((0, 2), np.int64)
 

@@ -412,7 +412,8 @@ def binned(
     """The paper's binned view: y grouped into ``bins`` equal-width intervals of x, mean and std per bin.
 
     Bin ``i`` is ``[lo + i w, lo + (i + 1) w)`` with ``w = (hi - lo) / bins``, the last bin closed; ``limits``
-    defaults to (min x, max x). ``std`` is the sample standard deviation (ddof 1; NaN for a bin of one).
+    defaults to (min x, max x) over finite x; a NaN x has no bin. ``std`` is the sample standard deviation (ddof 1;
+    NaN for a bin of one).
 
     Returns:
         One row per bin: ``bin``, ``low``, ``high``, ``centre``, ``n``, ``mean``, ``std`` (NaN mean for empty bins).
@@ -420,11 +421,15 @@ def binned(
     xa, ya = np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64)
     if bins < 1:
         raise MetricsError(f"bins must be >= 1, got {bins}")
-    lo, hi = limits if limits is not None else (float(np.min(xa)), float(np.max(xa)))
+    finite = xa[np.isfinite(xa)]  # a NaN x (e.g. SS_local of a group whose local maps were all empty) has no bin
+    if limits is not None:
+        lo, hi = limits
+    else:
+        lo, hi = (float(finite.min()), float(finite.max())) if finite.size else (0.0, 0.0)
     if not hi > lo:
         hi = lo + 1e-9
     edges = np.linspace(lo, hi, bins + 1)
-    idx = np.clip(np.floor((xa - lo) / (hi - lo) * bins).astype(np.int64), 0, bins - 1)
+    idx = np.clip(np.floor(np.nan_to_num((xa - lo) / (hi - lo) * bins, nan=-1.0)).astype(np.int64), 0, bins - 1)
     inside = (xa >= lo) & (xa <= hi)
     rows = []
     for i in range(bins):

@@ -3,6 +3,7 @@ shipped per-episode results when the runner plays them again."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -51,3 +52,17 @@ def test_shipped_weights_replay_the_shipped_episodes(shipped: pd.DataFrame, tmp_
         assert rows[column].tolist() == want[column].tolist(), column
     for column in ("time_s", "path_length_m", "spl", "min_clearance_m"):
         np.testing.assert_allclose(rows[column], want[column], rtol=1e-9, err_msg=column)
+
+
+def test_shipped_ss_train_is_accepted_on_a_held_out_run_with_the_default_settings(tmp_path: Path) -> None:
+    from benchmark.analysis import similarity_for_run
+
+    record = json.loads((AGENT / "ss_train.json").read_text())
+    assert record["model_sha256"] == hashlib.sha256((AGENT / "model.pt").read_bytes()).hexdigest()
+    assert record["episodes"] == 100 and record["n_maps"] > 1000
+    out = tmp_path / "heldout"
+    run(RunConfig(suite="procedural-v0", scenes=("test-003",), episodes=1, policy=f"dqn:{AGENT}", out=out,
+                  time_limit_s=20.0), progress=False)  # fmt: skip
+    table = similarity_for_run(out, "paper12-v0/a", AGENT, max_maps=1, progress=False)  # default spacing, angles
+    assert table["ss_train_source"].tolist() == ["agent-file"]
+    assert table["ss_train"].iloc[0] == record["score"]["skip"]
