@@ -35,10 +35,12 @@ second call reads JSON instead of matching, and new or changed episodes recomput
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import math
 import re
+import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -350,6 +352,20 @@ def read_ss_train_file(agent_dir: str | Path, definition: dict[str, Any]) -> dic
     return record
 
 
+def _ss_train_run(agent: Path, kind: str, config: Any, m: _Matching, work: Path, episodes: int, seed: int,
+                  workers: int, progress: bool) -> tuple[dict[str, Any], pd.Series, str]:  # fmt: skip
+    """Runs the agent on fresh episodes of its training scene under ``work`` and matches their local maps."""
+    scene = load_suite(config.suite).scene(config.scene).scene()
+    suite_dir = write_suite(work / "suite", f"{config.scene}-ss-train", [scene], episodes_per_scene=episodes,
+                            seed=seed)  # fmt: skip
+    out = work / "run"
+    run(RunConfig(suite=str(suite_dir), policy=f"{kind}:{agent}", out=out, workers=workers,
+                  resume=(out / "manifest.json").exists()), progress=progress)  # fmt: skip
+    logged = _logged(out)
+    value = _group_ss(out, logged, m, str(logged["policy"].iloc[0]), config.scene)
+    return value, read_run(out)["outcome"], load_suite(suite_dir).suite_hash
+
+
 def agent_ss_train(
     agent_dir: str | Path,
     *,
@@ -371,7 +387,8 @@ def agent_ss_train(
 
     The agent (``model.pt``) runs ``episodes`` validation episodes of its training scene, drawn afresh with
     ``seed`` (never the suite's fixed episodes, which are test episodes), logged to MCAP under ``work_dir``
-    (default ``AGENT_DIR/ss_train_run``, resumable, not shipped); SS (Eq. 14) of their local maps against the
+    (resumable there; default a temporary folder, removed afterwards, so nothing large lands in the agent folder,
+    which is what gets shipped and submitted); SS (Eq. 14) of their local maps against the
     training scene's global map, weighted by the agent's ``visits.npy``, is recorded under both degenerate rules
     with every setting it depends on, the episodes' hash, the weights' hash and the validation success rate.
 
@@ -387,21 +404,14 @@ def agent_ss_train(
     train_scene = f"{config.suite}/{config.scene}"
     # the episodes' seed draws the episodes; a --max-maps draw uses seed 0, as similarity_for_run's default
     m = _matching(train_scene, agent, spacing, n_max, style, angles, coarse, max_maps, 0, robot_radius, device)
-    work = Path(work_dir) if work_dir is not None else agent / "ss_train_run"
-    scene = load_suite(config.suite).scene(config.scene).scene()
-    suite_dir = write_suite(work / "suite", f"{config.scene}-ss-train", [scene], episodes_per_scene=episodes,
-                            seed=seed)  # fmt: skip
-    out = work / "run"
-    run(RunConfig(suite=str(suite_dir), policy=f"{kind}:{agent}", out=out, workers=workers,
-                  resume=(out / "manifest.json").exists()), progress=progress)  # fmt: skip
-    logged = _logged(out)
-    policy = str(logged["policy"].iloc[0])
-    value = _group_ss(out, logged, m, policy, config.scene)
-    outcomes = read_run(out)["outcome"]
+    scratch = tempfile.TemporaryDirectory(prefix="scenebench-ss-train-") if work_dir is None else None
+    with scratch or contextlib.nullcontext():
+        work = Path(scratch.name if scratch else work_dir)
+        value, outcomes, suite_hash = _ss_train_run(agent, kind, config, m, work, episodes, seed, workers, progress)
     record = {
         "format": 1, "definition": m.definition(), "score": {"opencv": value["opencv"], "skip": value["skip"]},
         "n_maps": value["n"], "n_constant": value["n_constant"], "episodes": episodes, "seed": seed,
-        "episodes_hash": load_suite(suite_dir).suite_hash, "validation_sr": float((outcomes == "success").mean()),
+        "episodes_hash": suite_hash, "validation_sr": float((outcomes == "success").mean()),
         "coarse": None if coarse is None else [coarse.step, coarse.keep], "max_maps": max_maps,
         "model_sha256": _file_sha256(agent / "model.pt"), "package_version": package_version(),
     }  # fmt: skip

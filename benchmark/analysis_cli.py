@@ -87,6 +87,7 @@ def _cmd_ss_train(args: argparse.Namespace) -> int:
         coarse=CoarseSearch() if args.coarse else None,
         max_maps=args.max_maps,
         workers=args.workers,
+        work_dir=args.work_dir,
         device=args.device,
     )
     score = record["score"]
@@ -114,6 +115,8 @@ def register_ss_train(similarity_subparsers: argparse._SubParsersAction) -> argp
     p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
     p.add_argument("--max-maps", type=int, default=None, help="at most this many maps (default all)")
     p.add_argument("--workers", type=int, default=1, help="runner workers (default 1)")
+    p.add_argument("--work-dir", default=None,
+                   help="folder for the validation run (resumable; default a temporary one, removed afterwards)")
     p.add_argument("--device", default="cpu", help="torch device of the matcher (cpu, cuda)")
     p.set_defaults(func=_cmd_ss_train)
     return p

@@ -192,12 +192,12 @@ def findings(tables: Mapping[str, pd.DataFrame]) -> list[str]:
     glm = tables["glm"].set_index("term")
     if "ss_local" in glm.index:
         g = glm.loc["ss_local"]
-        unit = "per (policy, scene) point" if "+" in str(g["unit"]) else f"per {g['unit']}"
+        unit = "(policy, scene) points" if "+" in str(g["unit"]) else f"{g['unit']}s"
         trend = "rises" if g["estimate"] > 0 else "falls"
         verdict = ("the interval includes 0: these data do not show that success depends on SS_local"
                    if g["includes_zero"] else f"the interval excludes 0: success {trend} with SS_local")
         out.append(f"GLM slope of SS_local: {g['estimate']:.3g}, 95 % interval [{g['low']:.3g}, {g['high']:.3g}] "
-                   f"(quasi-binomial, {int(g['n_units'])} units {unit}, {int(g['n_groups'])} scenes, dispersion "
+                   f"(quasi-binomial on {int(g['n_units'])} {unit} as units, {int(g['n_groups'])} scenes, dispersion "
                    f"{g['dispersion']:.3g}, t with {g['df']:.0f} df); {verdict}. The episode-level interval, which "
                    f"ignores scene-level variation, would be [{g['episode_low']:.3g}, {g['episode_high']:.3g}].")
     corr = tables["correlations"]

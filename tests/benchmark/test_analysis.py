@@ -169,6 +169,11 @@ def test_an_agent_ships_its_ss_train_and_a_held_out_run_uses_it(tmp_path) -> Non
     with pytest.raises(AnalysisError, match=r"other settings .*spacing") as err:
         similarity_for_run(heldout, "paper12-v0/a", agent, 0.5, progress=False, **settings)
     assert "scenebench similarity ss-train" in str(err.value)
+    # without a work folder the validation run goes to a temporary one: the agent folder (what is shipped and
+    # submitted) gains ss_train.json only
+    before = sorted(p.name for p in agent.iterdir())
+    agent_ss_train(agent, episodes=1, seed=6, progress=False, **settings)
+    assert sorted(p.name for p in agent.iterdir()) == before
     (agent / "ss_train.json").unlink()
     with pytest.raises(AnalysisError, match=r"ss_train\.json is missing"):
         similarity_for_run(heldout, "paper12-v0/a", agent, progress=False, **settings)
