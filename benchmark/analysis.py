@@ -260,10 +260,10 @@ class _Matching:
 
     @property
     def key(self) -> str:
-        # max_maps and seed enter the key of a group's cached value, not the definition of SS (see ss_train_file)
-        return _digest(self.definition(), self.image, self.weights if self.weights is not None else "unweighted",
-                       {"coarse": None if self.coarse is None else [self.coarse.step, self.coarse.keep],
-                        "max_maps": self.max_maps, "seed": self.seed})  # fmt: skip
+        """Cache key of a group's SS: the definition plus what changes the value but not its meaning (the coarse
+        search and the map draw), which an agent's ``ss_train.json`` may therefore have used differently."""
+        coarse = None if self.coarse is None else [self.coarse.step, self.coarse.keep]
+        return _digest(self.definition(), {"coarse": coarse, "max_maps": self.max_maps, "seed": self.seed})
 
     def definition(self) -> dict[str, Any]:
         """The settings that define the SS value (an SS_train from elsewhere must have been computed with them); the
@@ -320,6 +320,8 @@ def _agent_folder(policy: str) -> Path | None:
 
 
 def _is_agent(policy: str, agent_dir: Path) -> bool:
+    """Whether ``policy`` (``dqn:DIR`` / ``td3:DIR``) names ``agent_dir``: the same path, or the same folder name
+    (a run made from another working directory records another relative path)."""
     folder = _agent_folder(policy)
     if folder is None:
         return False
@@ -332,7 +334,8 @@ def read_ss_train_file(agent_dir: str | Path, definition: dict[str, Any]) -> dic
 
     Raises:
         AnalysisError: no file, or one computed with other settings (training scene, spacing, style, angles, N_max,
-            training map or visit weights); the message names the command that writes a matching one.
+            training map or visit weights) or for other weights than ``model.pt``; the message names the command that
+            writes a matching one.
     """
     path = Path(agent_dir) / SS_TRAIN_FILE
     fix = (f"run `scenebench similarity ss-train {agent_dir}` with the same --spacing/--style/--angle-step/--n-max, "
@@ -348,6 +351,10 @@ def read_ss_train_file(agent_dir: str | Path, definition: dict[str, Any]) -> dic
     if differ:
         shown = {k: (theirs.get(k), definition[k]) for k in differ if not k.endswith("sha256") and k != "angles"}
         raise AnalysisError(f"{path} was computed with other settings ({', '.join(differ)}; file vs now: {shown}): "
+                            f"{fix}")  # fmt: skip
+    model = Path(agent_dir) / "model.pt"
+    if model.exists() and record.get("model_sha256") != _file_sha256(model):
+        raise AnalysisError(f"{path} was computed for other weights than {model} (retrained or reselected since): "
                             f"{fix}")  # fmt: skip
     return record
 

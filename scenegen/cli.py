@@ -229,11 +229,14 @@ def _cmd_similarity_local(args: argparse.Namespace) -> int:
     elif args.n_max is not None:
         raise MetricsError("--n-max is given without --weights COUNTS.npy")
     start = time.perf_counter()
-    result = ss_score(global_obstacle_map(grid, style=args.style), np.asarray(maps), weights, method=args.method)
+    result = ss_score(global_obstacle_map(grid, style=args.style), np.asarray(maps), weights, method=args.method,
+                      degenerate=args.degenerate)  # fmt: skip
     out = {
         "ss": result.score,
+        "degenerate": args.degenerate,
         "n_maps": result.n_templates,
         "n_constant": result.n_constant,
+        "constant_share": result.n_constant / result.n_templates,
         "weighted": result.weighted,
         "seconds": round(time.perf_counter() - start, 4),
     }
@@ -286,6 +289,8 @@ def register_similarity(sub: argparse._SubParsersAction) -> argparse._SubParsers
     loc.add_argument("--weights", default=None, help="visit counts COUNTS.npy of the training map's shape (Eq. 13)")
     loc.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13")
     loc.add_argument("--method", choices=("fast", "reference"), default="fast")
+    loc.add_argument("--degenerate", choices=("skip", "opencv"), default="skip",
+                     help="constant (e.g. empty) local maps: left out (default) or scored 1 (OpenCV's rule)")
     loc.add_argument("--json", action="store_true", help="print one JSON object")
     loc.set_defaults(func=_cmd_similarity_local)
     return sim

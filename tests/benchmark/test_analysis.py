@@ -169,6 +169,10 @@ def test_an_agent_ships_its_ss_train_and_a_held_out_run_uses_it(tmp_path) -> Non
     with pytest.raises(AnalysisError, match=r"other settings .*spacing") as err:
         similarity_for_run(heldout, "paper12-v0/a", agent, 0.5, progress=False, **settings)
     assert "scenebench similarity ss-train" in str(err.value)
+    shutil.copyfile(AGENT / "model_last.pt", agent / "model.pt")  # other weights: the file no longer describes them
+    with pytest.raises(AnalysisError, match="other weights"):
+        similarity_for_run(heldout, "paper12-v0/a", agent, progress=False, **settings)
+    shutil.copyfile(AGENT / "model.pt", agent / "model.pt")
     # without a work folder the validation run goes to a temporary one: the agent folder (what is shipped and
     # submitted) gains ss_train.json only
     before = sorted(p.name for p in agent.iterdir())

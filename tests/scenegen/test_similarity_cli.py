@@ -70,10 +70,17 @@ def test_similarity_local_json_with_and_without_weights(capsys: pytest.CaptureFi
     counts = np.zeros(grid.shape, np.int64)
     np.save(tmp_path / "counts.npy", counts)
     plain = run_json(capsys, ["similarity", "local", str(SCENES / "a"), str(tmp_path / "local.npz"), "--json"])
-    assert set(plain) == {"ss", "n_maps", "n_constant", "weighted", "seconds"}
-    assert plain["n_maps"] == 3 and plain["weighted"] is False
+    assert set(plain) == {"ss", "degenerate", "n_maps", "n_constant", "constant_share", "weighted", "seconds"}
+    assert plain["n_maps"] == 3 and plain["weighted"] is False and plain["degenerate"] == "skip"
     expected = ss_score(global_obstacle_map(grid), maps)
-    assert plain["ss"] == pytest.approx(expected.score, abs=1e-12)
+    assert plain["ss"] == pytest.approx(expected.score, abs=1e-12) and expected.n_constant == 0
+    # an empty local map (nothing within range) is left out by default and scores 1 under OpenCV's rule
+    np.savez(tmp_path / "with_empty.npz", maps=np.concatenate([maps, np.zeros((1, 60, 60), maps.dtype)]))
+    args = ["similarity", "local", str(SCENES / "a"), str(tmp_path / "with_empty.npz"), "--json"]
+    skip = run_json(capsys, args)
+    assert skip["ss"] == pytest.approx(plain["ss"], abs=1e-12) and skip["constant_share"] == pytest.approx(0.25)
+    opencv = run_json(capsys, [*args, "--degenerate", "opencv"])
+    assert opencv["ss"] == pytest.approx((3 * plain["ss"] + 1) / 4, abs=1e-9)
     weighted = run_json(
         capsys,
         [
