@@ -81,9 +81,13 @@ def build_tables(
 
     Predictors are the similarity columns of :data:`SIMILARITY_PREDICTORS` and the complexity measures present
     with some variation (a constant column explains nothing and would make the GLM singular); the joint sets are
-    ``ss_local`` plus each complexity measure, and ``ss_local`` plus ``ss_global``. The ranking orders scenes by
-    pooled SR (:func:`metrics.stats.difficulty_ranking`) and adds ``fitted_sr``: the mean fitted SR of the scene's
-    episodes under the in-sample GLM of the best predictor set by CV deviance explained (``fitted_by``).
+    ``ss_local`` plus each complexity measure, and ``ss_local`` plus ``ss_global``. Intervals on predictors are
+    scene-level: the GLM table is :func:`metrics.stats.quasi_glm_fit` (with the episode-level Wald interval beside it
+    as ``episode_low``/``episode_high``), correlation intervals resample scenes. The ranking orders scenes by pooled
+    SR (:func:`metrics.stats.difficulty_ranking`, Wilson intervals: a scene's own episodes are its sample) with
+    ``tier_sure`` (the interval lies within the tier's band), and adds ``fitted_sr``: the mean fitted SR of the
+    scene's episodes under the scene-level GLM of the best predictor set by CV deviance explained (``fitted_by``),
+    with that fit's interval, ``fitted_tier`` and ``fitted_tier_sure``.
 
     Args:
         episodes: Episode table (``policy``, ``scene``, ``outcome``).
@@ -138,7 +142,8 @@ def build_tables(
     )
     spread = pd.DataFrame([{"predictor": "ss_local", **spread_trend(points["ss_local"], points["sr"])}])
     comparison = compare_predictors(ep, sets, n_boot=n_boot, seed=seed)
-    ranking = difficulty_ranking(episodes[episodes["scene"].isin(points["scene"])])
+    ranking = difficulty_ranking(episodes[episodes["scene"].isin(points["scene"])], tiers=TIERS)
+    ranking["tier_sure"] = _sure(ranking["sr_low"], ranking["sr_high"])  # the scene's own SR: episodes are its sample
     if not comparison.empty:  # the best predictor set's fitted SR next to the pooled one
         best = comparison.loc[0, "predictor"]
         ranking = _fitted_ranking(ranking, ep.dropna(subset=sets[best]), sets[best], best)
@@ -164,9 +169,19 @@ def _glm_table(ep: pd.DataFrame, predictors: list[str]) -> pd.DataFrame:
     return table
 
 
+def _tier(value: float) -> str:
+    bands = sorted(TIERS, key=lambda t: -t[1])
+    return next((name for name, threshold in bands if value >= threshold), bands[-1][0])
+
+
+def _sure(low: pd.Series, high: pd.Series) -> list[bool]:
+    """Whether each interval lies within one tier's band (so the tier does not hang on sampling noise)."""
+    return [bool(np.isfinite(a) and np.isfinite(b) and _tier(a) == _tier(b)) for a, b in zip(low, high, strict=True)]
+
+
 def _fitted_ranking(ranking: pd.DataFrame, ep: pd.DataFrame, predictors: list[str], name: str) -> pd.DataFrame:
     """Adds the best set's fitted SR per scene (mean over its episodes) with the scene-level fit's interval (at the
-    scene's mean linear predictor), and whether the interval lies within one tier (``tier_sure``)."""
+    scene's mean linear predictor), its tier and whether that interval lies within one tier."""
     fit = quasi_glm_fit(ep, predictors, standardise=True)
     lo, hi = fit.predict_interval(ep.groupby("scene")[predictors].mean().reset_index())
     scenes = sorted(ep["scene"].unique())
@@ -176,13 +191,8 @@ def _fitted_ranking(ranking: pd.DataFrame, ep: pd.DataFrame, predictors: list[st
     out["fitted_low"] = out["scene"].map(dict(zip(scenes, lo, strict=True))).astype(np.float64)
     out["fitted_high"] = out["scene"].map(dict(zip(scenes, hi, strict=True))).astype(np.float64)
     out["fitted_by"] = name
-    bands = sorted(TIERS, key=lambda t: -t[1])
-
-    def tier(v: float) -> str:
-        return next((n for n, threshold in bands if v >= threshold), bands[-1][0])
-
-    out["tier_sure"] = [tier(a) == tier(b) if np.isfinite(a) and np.isfinite(b) else False
-                        for a, b in zip(out["fitted_low"], out["fitted_high"], strict=True)]  # fmt: skip
+    out["fitted_tier"] = [_tier(v) if np.isfinite(v) else "" for v in out["fitted_sr"]]
+    out["fitted_tier_sure"] = _sure(out["fitted_low"], out["fitted_high"])
     return out
 
 

@@ -60,6 +60,12 @@ def test_report_tables_are_reproducible_for_a_seed() -> None:
     assert set(a["comparison"]["predictor"]) >= {"ss_local", "ss_global", "l1", "l2", "tortuosity",
                                                  "ss_local+tortuosity"}  # fmt: skip
     assert a["ranking"]["rank"].tolist() == list(range(1, 7))
+    # tier_sure: both ends of the scene's interval fall in its tier's band (easy >= 0.8 > medium >= 0.5 > hard)
+    band = lambda v: "easy" if v >= 0.8 else "medium" if v >= 0.5 else "hard"  # noqa: E731
+    r = a["ranking"]
+    assert r["tier_sure"].tolist() == [band(lo) == band(hi) for lo, hi in zip(r["sr_low"], r["sr_high"], strict=True)]
+    assert r["fitted_tier"].tolist() == [band(v) for v in r["fitted_sr"]]
+    assert ((r["fitted_low"] <= r["fitted_sr"] + 1e-9) & (r["fitted_sr"] <= r["fitted_high"] + 1e-9)).all()
 
 
 def test_interval_bounds_a_rounding_error_past_their_estimate_still_plot(tmp_path) -> None:
