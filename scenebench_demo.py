@@ -128,12 +128,18 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
         )
     print("[demo] fitting success rate against similarity and complexity, ranking scenes, writing the report")
     report_html = fit_runs(list(runs.values()), out=out / "report")
-    print(f"[demo] submitting the agent to the leaderboard ({settings.protocol})")
     from leaderboard.cli import submit
+    from leaderboard.sandbox import isolation
     from leaderboard.storage import default_db_path
 
+    # The shipped agent is scenebench's own code, so the demo marks it trusted: it runs in the sandbox where one
+    # isolates (bubblewrap, or a root evaluator), and elsewhere unsandboxed, which the record and the page show.
+    mode = isolation(trusted_code=True)
+    how = "sandboxed by " + mode if mode != "trusted-code" else "as trusted code without a sandbox (none available)"
+    print(f"[demo] submitting the agent to the leaderboard ({settings.protocol}); the shipped agent is trusted "
+          f"code, evaluated {how}")  # fmt: skip
     db = db or default_db_path()
-    submitted = submit(db, _submission(agent, out / "submission"), settings.protocol)
+    submitted = submit(db, _submission(agent, out / "submission"), settings.protocol, trusted_code=True)
     table = summarize(pd.concat([to_frame(read_journal(p)) for p in runs.values()], ignore_index=True))
     table["policy"] = table["policy"].map({v: k for k, v in policies.items()})
     pooled = table.groupby("policy")[["sr", "spl", "barn", "collision"]].mean().sort_values("sr", ascending=False)

@@ -13,22 +13,37 @@ import tempfile
 from pathlib import Path
 
 from leaderboard.protocol import PROTOCOLS, load_secret
+from leaderboard.sandbox import isolation
 from leaderboard.storage import Store, default_db_path, to_json
 from leaderboard.submission import read_submission
 from leaderboard.worker import evaluate_in_process
 
 __all__ = ["register", "submit"]
 
+TRUSTED_HELP = ("evaluate even where no sandbox isolates the policy (bubblewrap missing and not root): only for code "
+                "you trust; the record and the page say so")  # fmt: skip
 
-def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: bool = True) -> dict:
+
+def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: bool = True,
+           trusted_code: bool = False) -> dict:  # fmt: skip
     """Validates and stores a submission; with ``evaluate``, evaluates it now. Returns the stored submission.
+
+    Args:
+        db: The database.
+        path: Submission folder or ``.tar.gz``.
+        protocol: Protocol to evaluate it under.
+        evaluate: Evaluate now (else only queue it).
+        trusted_code: Evaluate even where no sandbox isolates the policy (code you trust; the record says so).
 
     Raises:
         SubmissionError: the submission is refused (the reason is in the message).
+        SandboxUnavailable: ``evaluate`` where no sandbox isolates, without ``trusted_code`` (nothing is stored).
     """
     from leaderboard.protocol import get_protocol
 
     get_protocol(protocol)
+    if evaluate:
+        isolation(trusted_code)
     store = Store(db)
     with tempfile.TemporaryDirectory(prefix="scenebench-submit-") as scratch:
         data, manifest = read_submission(path, Path(scratch))
@@ -38,7 +53,7 @@ def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: boo
             claimed = conn.execute("UPDATE submissions SET status = 'running' WHERE id = ? AND status = 'queued'",
                                    (sid,)).rowcount  # fmt: skip
         if claimed:
-            evaluate_in_process(store, sid, load_secret())
+            evaluate_in_process(store, sid, load_secret(), trusted_code=trusted_code)
     return store.submission(sid)
 
 
@@ -47,7 +62,7 @@ def _store(args: argparse.Namespace) -> Store:
 
 
 def _cmd_submit(args: argparse.Namespace) -> int:
-    s = submit(Path(args.db), Path(args.path), args.protocol, evaluate=not args.queue)
+    s = submit(Path(args.db), Path(args.path), args.protocol, evaluate=not args.queue, trusted_code=args.trusted_code)
     ev = s["evaluation"]
     line = f"submission {s['id']} {s['name']}: {s['status']}"
     if ev:
@@ -98,7 +113,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
 
     from leaderboard.web import create_app
 
-    app = create_app(args.db, load_secret(args.secret_file), default_protocol=args.protocol)
+    app = create_app(args.db, load_secret(args.secret_file), default_protocol=args.protocol,
+                     trusted_code=args.trusted_code)  # fmt: skip
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")
     return 0
 
@@ -117,6 +133,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("path")
     p.add_argument("--protocol", default="leaderboard-v1", choices=list(PROTOCOLS))
     p.add_argument("--queue", action="store_true", help="only queue it (a running server evaluates it)")
+    p.add_argument("--trusted-code", action="store_true", help=TRUSTED_HELP)
     p.set_defaults(func=_cmd_submit)
     p = add("list", "the ranked leaderboard and pending submissions")
     p.add_argument("--protocol", default=None)
@@ -139,4 +156,5 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--port", type=int, default=8000)
     p.add_argument("--protocol", default="leaderboard-v1", choices=list(PROTOCOLS), help="default upload protocol")
     p.add_argument("--secret-file", default=None, help="operator secret of the test split (else the env vars)")
+    p.add_argument("--trusted-code", action="store_true", help=TRUSTED_HELP)
     p.set_defaults(func=_cmd_serve)

@@ -27,16 +27,26 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
+import dataclasses
 import io
+import json
 import multiprocessing
+import multiprocessing.context
 import os
 import pickle
 import resource
+import shlex
+import shutil
 import signal
+import subprocess
 import sys
+import tempfile
+import threading
 import time
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass
+from multiprocessing import popen_spawn_posix
+from multiprocessing import spawn as mp_spawn
 from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import Any, ClassVar
@@ -44,8 +54,12 @@ from typing import Any, ClassVar
 from benchmark.lidar import LidarConfig
 from benchmark.policies.base import ObservationSpec
 from benchmark.policies.process import PolicyFailure, PolicyProcess
+from leaderboard.launcher import ENV_KEEP as _ENV_KEEP
 
-__all__ = ["SandboxLimits", "SandboxedPolicy", "enter_sandbox", "probe_sandbox", "sandbox_uid"]
+__all__ = [
+    "ISOLATIONS", "SandboxLimits", "SandboxUnavailable", "SandboxedPolicy", "bwrap_works", "enter_sandbox",
+    "expose_interpreter", "isolation", "probe_sandbox", "sandbox_uid",
+]  # fmt: skip
 
 MAX_MESSAGE_BYTES = 1 << 20
 _CLONE_NEWUSER = getattr(os, "CLONE_NEWUSER", 0x10000000)
@@ -53,7 +67,6 @@ _CLONE_NEWNET = getattr(os, "CLONE_NEWNET", 0x40000000)
 _CLONE_NEWNS = getattr(os, "CLONE_NEWNS", 0x00020000)
 _MS_BIND, _MS_REC, _MS_PRIVATE = 4096, 16384, 1 << 18
 _PR_SET_DUMPABLE, _PR_SET_NO_NEW_PRIVS = 4, 38
-_ENV_KEEP = ("PATH", "LANG", "LC_ALL", "PYTHONPATH", "VIRTUAL_ENV")
 
 
 @dataclass(frozen=True)
@@ -122,6 +135,43 @@ def _blocked_ancestor(path: str) -> str | None:
     return None
 
 
+def _new_mount_namespace(libc: Any) -> None:
+    _unshare(_CLONE_NEWNS)
+    _mount(libc, None, "/", None, _MS_REC | _MS_PRIVATE, None)
+
+
+def _expose(libc: Any) -> list[str]:
+    """Covers each folder others cannot enter on the way to the interpreter's prefixes (``/root`` of a pyenv) with an
+    empty tmpfs into which the prefix is bind-mounted again; returns the covered folders."""
+    covered: list[str] = []
+    for need in dict.fromkeys([sys.base_prefix, sys.prefix]):
+        blocked = _blocked_ancestor(need)
+        if blocked is None or blocked in covered:
+            continue
+        stage = f"/tmp/.scenebench-stage-{os.getpid()}"
+        os.makedirs(stage, exist_ok=True)
+        _mount(libc, need, stage, None, _MS_BIND | _MS_REC, None)
+        _mount(libc, "tmpfs", blocked, "tmpfs", 0, "size=1m,mode=0755")
+        previous = os.umask(0o022)  # the folders made on the tmpfs must be enterable whatever the caller's umask
+        try:
+            os.makedirs(need, mode=0o755, exist_ok=True)
+        finally:
+            os.umask(previous)
+        _mount(libc, stage, need, None, _MS_BIND | _MS_REC, None)
+        libc.umount2(stage.encode(), 2)
+        os.rmdir(stage)
+        covered.append(blocked)
+    return covered
+
+
+def expose_interpreter() -> list[str]:
+    """As root, in a new private mount namespace: make the interpreter reachable for an unprivileged uid
+    (:func:`_expose`), which also hides everything else under the covered folders; returns them."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    _new_mount_namespace(libc)
+    return _expose(libc)
+
+
 def _private_mounts(hide: tuple[str, ...]) -> str:
     """In a new mount namespace: an empty mode-000 file over each file of ``hide``; the interpreter made reachable.
 
@@ -130,8 +180,7 @@ def _private_mounts(hide: tuple[str, ...]) -> str:
     bind-mounted again, which also hides everything else in it. Returns a short description.
     """
     libc = ctypes.CDLL(None, use_errno=True)
-    _unshare(_CLONE_NEWNS)
-    _mount(libc, None, "/", None, _MS_REC | _MS_PRIVATE, None)
+    _new_mount_namespace(libc)
     hidden = 0
     blank = f"/tmp/.scenebench-hidden-{os.getpid()}"
     os.close(os.open(blank, os.O_CREAT | os.O_WRONLY | os.O_TRUNC, 0o000))
@@ -141,24 +190,12 @@ def _private_mounts(hide: tuple[str, ...]) -> str:
             _mount(libc, blank, path, None, _MS_BIND, None)
             hidden += 1
     os.unlink(blank)
-    covered = []
-    for need in dict.fromkeys([sys.base_prefix, sys.prefix]):
-        blocked = _blocked_ancestor(need)
-        if blocked is None or blocked in covered:
-            continue
-        stage = f"/tmp/.scenebench-stage-{os.getpid()}"
-        os.makedirs(stage, exist_ok=True)
-        _mount(libc, need, stage, None, _MS_BIND | _MS_REC, None)
-        _mount(libc, "tmpfs", blocked, "tmpfs", 0, "size=1m,mode=0755")
-        os.makedirs(need, mode=0o755, exist_ok=True)
-        _mount(libc, stage, need, None, _MS_BIND | _MS_REC, None)
-        libc.umount2(stage.encode(), 2)
-        os.rmdir(stage)
-        covered.append(blocked)
+    covered = _expose(libc)
     return f"mountns (hid {hidden} file(s), tmpfs over {covered or 'nothing'})"
 
 
-def enter_sandbox(workdir: Path, limits: SandboxLimits, uid: int | None, hide: tuple[str, ...] = ()) -> dict[str, Any]:
+def enter_sandbox(workdir: Path, limits: SandboxLimits, uid: int | None, hide: tuple[str, ...] = (),
+                  isolation: str = "root") -> dict[str, Any]:  # fmt: skip
     """Turns the calling process into a sandbox (irreversibly); returns which mechanisms took effect.
 
     Args:
@@ -167,13 +204,24 @@ def enter_sandbox(workdir: Path, limits: SandboxLimits, uid: int | None, hide: t
         uid: Unprivileged uid to switch to (only possible as root), or None.
         hide: Files (the database and its journals, the secret file) covered with an empty mode-000 file in a private
             mount namespace, as root.
+        isolation: ``bwrap`` when the process already runs inside bubblewrap (:mod:`leaderboard.launcher`: its
+            namespaces, mounts and uid are in place, only the limits and the environment are left to set), ``root``
+            (namespaces and uid from here, as root) or ``trusted-code`` (no isolation: what an unprivileged process
+            can do by itself, for code the operator trusts).
 
     Returns:
-        ``network`` (``netns``, ``userns+netns`` or ``audit-hook``), ``mounts`` (what the private mount
-        namespace did, or why there is none), ``uid`` (the uid now in effect), ``rlimits`` (the limits set),
-        ``no_new_privs`` (bool).
+        ``isolation``, ``network`` (``bwrap``, ``netns``, ``userns+netns`` or ``audit-hook``), ``mounts`` (what
+        the private mount namespace did, or why there is none), ``uid`` (the uid now in effect), ``rlimits`` (the
+        limits set), ``no_new_privs`` (bool).
     """
-    report: dict[str, Any] = {"mounts": "none (not root)"}
+    if isolation == "bwrap":
+        report: dict[str, Any] = {
+            "isolation": "bwrap", "network": "bwrap (own network namespace, loopback down)",
+            "mounts": "bwrap (system and code read-only, data/ and secrets hidden, private /tmp /var/tmp /dev/shm, "
+                      "own /proc of its pid namespace)",
+        }  # fmt: skip
+        return _limit(workdir, limits, report)
+    report = {"isolation": isolation, "mounts": "none (not root)"}
     if os.geteuid() == 0:
         try:
             report["mounts"] = _private_mounts(hide)
@@ -193,6 +241,11 @@ def enter_sandbox(workdir: Path, limits: SandboxLimits, uid: int | None, hide: t
             report["network"] = "audit-hook"
     with contextlib.suppress(OSError):
         os.setsid()  # its own process group, so a kill of the group reaches forks when no uid is available
+    return _limit(workdir, limits, report, uid)
+
+
+def _limit(workdir: Path, limits: SandboxLimits, report: dict[str, Any], uid: int | None = None) -> dict[str, Any]:
+    """The steps every sandbox takes last: working folder, environment, resource limits, uid, no new privileges."""
     os.chdir(workdir)
     env = {k: os.environ[k] for k in _ENV_KEEP if k in os.environ}
     (Path(workdir) / ".tmp").mkdir(exist_ok=True)
@@ -227,12 +280,12 @@ def enter_sandbox(workdir: Path, limits: SandboxLimits, uid: int | None, hide: t
 
 
 def _sandbox_main(conn: Any, spec: str, kwargs: Mapping[str, Any], workdir: str, limits: SandboxLimits,
-                  uid: int | None, hide: tuple[str, ...]) -> None:  # fmt: skip
+                  uid: int | None, hide: tuple[str, ...], isolation: str) -> None:  # fmt: skip
     """Child process: enter the sandbox, then serve the policy like PolicyProcess's child does."""
     from benchmark.policies import process
 
     _preload_codecs()
-    enter_sandbox(Path(workdir), limits, uid, hide)
+    enter_sandbox(Path(workdir), limits, uid, hide, isolation)
     process._serve(conn, spec, kwargs)
 
 
@@ -257,9 +310,10 @@ def _preload_codecs() -> None:
         pass
 
 
-def _probe_main(conn: Any, workdir: str, limits: SandboxLimits, uid: int | None, hide: tuple[str, ...]) -> None:
+def _probe_main(conn: Any, workdir: str, limits: SandboxLimits, uid: int | None, hide: tuple[str, ...],
+                isolation: str) -> None:  # fmt: skip
     _preload_codecs()
-    report = enter_sandbox(Path(workdir), limits, uid, hide)
+    report = enter_sandbox(Path(workdir), limits, uid, hide, isolation)
     import socket
 
     try:
@@ -293,6 +347,128 @@ def _clean_spec(spec: Any) -> ObservationSpec:
         raise PolicyFailure("the policy's ObservationSpec has a non-string name or non-mapping settings")
     lidar = LidarConfig(**{k: v for k, v in asdict(spec.lidar).items()})
     return ObservationSpec(str(spec.name), dict(spec.settings), lidar)
+
+
+# ----------------------------------------------------------------------------------------------------------------
+# Which isolation this machine gives, and starting a child through the bubblewrap launcher.
+
+ISOLATIONS = ("bwrap", "root", "trusted-code")
+"""``bwrap``: bubblewrap (:mod:`leaderboard.launcher`), for any operator; ``root``: namespaces and a dedicated uid
+set up by a root evaluator itself; ``trusted-code``: none, only for code the operator trusts (``--trusted-code``)."""
+_ISOLATION: dict[str, str | None] = {}
+
+
+class SandboxUnavailable(PolicyFailure):
+    """No real isolation on this machine, and the code is not marked trusted."""
+
+
+def bwrap_works() -> bool:
+    """Whether bubblewrap is installed and can create its namespaces here (a 10 s probe, cached)."""
+    if "bwrap" not in _ISOLATION:
+        exe = shutil.which("bwrap")
+        ok = False
+        if exe:
+            try:
+                done = subprocess.run([exe, "--unshare-all", "--unshare-user", "--die-with-parent", "--ro-bind", "/",
+                                       "/", "--proc", "/proc", "--dev", "/dev", "true"], capture_output=True,
+                                      timeout=10)  # fmt: skip
+                ok = done.returncode == 0
+            except (OSError, subprocess.TimeoutExpired):
+                ok = False
+        _ISOLATION["bwrap"] = "bwrap" if ok else None
+    return _ISOLATION["bwrap"] is not None
+
+
+def isolation(trusted_code: bool = False) -> str:
+    """The isolation sandboxed policies get here: ``bwrap`` when bubblewrap works, else ``root`` for a root
+    evaluator, else ``trusted-code`` if the operator said the code is trusted.
+
+    Raises:
+        SandboxUnavailable: neither, and ``trusted_code`` is False; the message says what to install.
+    """
+    if bwrap_works():
+        return "bwrap"
+    if os.geteuid() == 0:
+        return "root"
+    if trusted_code:
+        return "trusted-code"
+    raise SandboxUnavailable(
+        "no sandbox can isolate a submission here: bubblewrap is missing or cannot create user namespaces, and the "
+        "evaluator is not root; install it (`apt-get install bubblewrap`; unprivileged user namespaces must be "
+        "enabled) or run the evaluator as root, or pass --trusted-code to evaluate code you trust without isolation "
+        "(the record and the page then say so)"
+    )
+
+
+def _threads_of_uid(uid: int) -> int:
+    """Tasks (processes and threads) running under ``uid``: what ``RLIMIT_NPROC`` counts."""
+    total = 0
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            with contextlib.suppress(OSError, StopIteration, ValueError):
+                with open(f"/proc/{entry}/status") as fh:
+                    lines = {k: v for k, _, v in (x.partition(":") for x in fh)}
+                if int(lines["Uid"].split()[1]) == uid:
+                    total += int(lines["Threads"])
+    return total
+
+
+class _LauncherPopen(popen_spawn_posix.Popen):
+    """``spawn``'s Popen with the executable switched to the process's launcher script for the one fork-exec."""
+
+    def _launch(self, process_obj: Any) -> None:
+        before = mp_spawn.get_executable()
+        with _LAUNCH_LOCK:
+            mp_spawn.set_executable(process_obj.launcher)
+            try:
+                super()._launch(process_obj)
+            finally:
+                mp_spawn.set_executable(before)
+
+
+class _LauncherProcess(multiprocessing.context.SpawnProcess):
+    launcher: str = ""
+
+    @staticmethod
+    def _Popen(process_obj: Any) -> _LauncherPopen:
+        return _LauncherPopen(process_obj)
+
+
+_LAUNCH_LOCK = threading.Lock()
+
+
+def _launcher_process(target: Any, args: tuple[Any, ...], folder: Path, config: dict[str, Any]) -> _LauncherProcess:
+    """An unstarted spawn process that starts inside bubblewrap: ``folder`` gets the launcher's config and script."""
+    from multiprocessing import resource_tracker
+
+    resource_tracker.ensure_running()  # started now, by the plain interpreter, not through the launcher
+    (folder / "config.json").write_text(json.dumps(config))
+    script = folder / "launch.sh"
+    script.write_text(f"#!/bin/sh\nexec {shlex.quote(sys.executable)} -m leaderboard.launcher "
+                      f"{shlex.quote(str(folder / 'config.json'))} \"$@\"\n")  # fmt: skip
+    script.chmod(0o700)
+    proc = _LauncherProcess(target=target, args=args, daemon=True)
+    proc.launcher = str(script)
+    return proc
+
+
+def _launcher_config(workdir: Path, uid: int | None, hide: tuple[str, ...]) -> dict[str, Any]:
+    import benchmark
+    from scenegen.suites import DATA_DIR
+
+    root = Path(benchmark.__file__).resolve().parents[1]  # the source tree of an editable install, or site-packages
+    code = [sys.base_prefix, sys.prefix, str(root), *(p for p in sys.path if p and os.path.isdir(p))]
+    return {"workdir": str(workdir), "uid": uid, "hide": list(hide), "hide_dirs": [str(DATA_DIR)],
+            "code": [p for p in dict.fromkeys(code) if not Path(p).resolve().is_relative_to(workdir.resolve())]}
+
+
+def _shared_uid_limits(limits: SandboxLimits, uid: int | None) -> SandboxLimits:
+    """The limits as the child must set them. ``RLIMIT_NPROC`` counts every task of the child's host uid; when that
+    uid is the operator's own (bubblewrap or trusted code without root), the limit is raised by the tasks the
+    operator already runs, so it still allows the child ``limits.processes`` of its own."""
+    if uid is not None:
+        return limits
+    return dataclasses.replace(limits, processes=limits.processes + _threads_of_uid(os.getuid()))
 
 
 def sandbox_uid(limits: SandboxLimits) -> int | None:
@@ -341,19 +517,42 @@ class SandboxedPolicy(PolicyProcess):
         step_timeout: Wall-clock seconds per ``act``.
         start_timeout: Wall-clock seconds to load the policy and per ``reset``.
         hide: Files the child must not see (database, secret file), covered in its mount namespace.
+        trusted_code: Run the policy even where no isolation is available (:func:`isolation`); only for code the
+            operator trusts.
+
+    Raises:
+        SandboxUnavailable: no isolation here and ``trusted_code`` is False.
     """
 
     def __init__(self, spec: str, workdir: Path, limits: SandboxLimits | None = None, step_timeout: float = 1.0,
-                 start_timeout: float = 60.0, hide: tuple[str, ...] = ()) -> None:  # fmt: skip
+                 start_timeout: float = 60.0, hide: tuple[str, ...] = (),
+                 trusted_code: bool = False) -> None:  # fmt: skip
         self.workdir = Path(workdir)
         self.hide = tuple(hide)
         self.limits = limits or SandboxLimits()
+        self.isolation = isolation(trusted_code)
         self.uid = sandbox_uid(self.limits)
         _prepare_workdir(self.workdir, self.uid)
+        self._launch_dir: Path | None = None
         super().__init__(spec, {}, step_timeout=step_timeout, start_timeout=start_timeout)
 
     def _child(self, conn: Connection) -> tuple[Any, tuple[Any, ...]]:
-        return _sandbox_main, (conn, self.spec, {}, str(self.workdir), self.limits, self.uid, self.hide)
+        limits = _shared_uid_limits(self.limits, self.uid)
+        return _sandbox_main, (conn, self.spec, {}, str(self.workdir), limits, self.uid, self.hide, self.isolation)
+
+    def _process(self, target: Any, args: tuple[Any, ...]) -> multiprocessing.process.BaseProcess:
+        if self.isolation != "bwrap":
+            return super()._process(target, args)
+        if self._launch_dir is None:
+            self._launch_dir = Path(tempfile.mkdtemp(prefix="scenebench-launch-"))
+        config = _launcher_config(self.workdir, self.uid, self.hide)
+        return _launcher_process(target, args, self._launch_dir, config)
+
+    def close(self) -> None:
+        super().close()
+        if self._launch_dir is not None:
+            shutil.rmtree(self._launch_dir, ignore_errors=True)
+            self._launch_dir = None
 
     def _accept(self, spec: Any) -> ObservationSpec:
         return _clean_spec(spec)  # the child is untrusted: rebuild its announced spec from plain values
@@ -395,28 +594,39 @@ class SandboxedPolicy(PolicyProcess):
                 _kill_uid(self.uid)
 
 
-def probe_sandbox(workdir: Path, limits: SandboxLimits | None = None, hide: tuple[str, ...] = ()) -> dict[str, Any]:
-    """Starts a sandboxed child that only reports what took effect and tries a TCP connection.
+def probe_sandbox(workdir: Path, limits: SandboxLimits | None = None, hide: tuple[str, ...] = (),
+                  trusted_code: bool = False) -> dict[str, Any]:  # fmt: skip
+    """Starts a sandboxed child, the way :class:`SandboxedPolicy` starts one, that only reports what took effect
+    and tries a TCP connection.
 
     Returns:
         :func:`enter_sandbox`'s report plus ``connect`` (the outcome of connecting to 192.0.2.1:80).
+
+    Raises:
+        SandboxUnavailable: no isolation here and ``trusted_code`` is False (:func:`isolation`).
     """
     limits = limits or SandboxLimits()
+    mode = isolation(trusted_code)
     uid = sandbox_uid(limits)
     workdir.mkdir(parents=True, exist_ok=True)
     _prepare_workdir(workdir, uid)
     ctx = multiprocessing.get_context("spawn")
     parent, child = ctx.Pipe()
-    proc = ctx.Process(target=_probe_main, args=(child, str(workdir), limits, uid, tuple(hide)), daemon=True)
-    proc.start()
-    child.close()
-    try:
-        if not parent.poll(60):
-            raise PolicyFailure("the sandbox probe did not answer within 60 s")
-        return _safe_loads(parent.recv_bytes(MAX_MESSAGE_BYTES))
-    finally:
-        proc.join(5)
-        if proc.is_alive():
-            proc.kill()
-        if uid is not None:
-            _kill_uid(uid)
+    args = (child, str(workdir), _shared_uid_limits(limits, uid), uid, tuple(hide), mode)
+    with tempfile.TemporaryDirectory(prefix="scenebench-launch-") as launch:
+        if mode == "bwrap":
+            proc = _launcher_process(_probe_main, args, Path(launch), _launcher_config(workdir, uid, tuple(hide)))
+        else:
+            proc = ctx.Process(target=_probe_main, args=args, daemon=True)
+        proc.start()
+        child.close()
+        try:
+            if not parent.poll(60):
+                raise PolicyFailure("the sandbox probe did not answer within 60 s")
+            return _safe_loads(parent.recv_bytes(MAX_MESSAGE_BYTES))
+        finally:
+            proc.join(5)
+            if proc.is_alive():
+                proc.kill()
+            if uid is not None:
+                _kill_uid(uid)

@@ -96,6 +96,8 @@ def evaluate_submission(
     submission_id: int,
     secret: bytes | None = None,
     limits: SandboxLimits | None = None,
+    *,
+    trusted_code: bool = False,
 ) -> dict[str, Any]:
     """Evaluates a stored submission and stores the result (``done``) or the reason (``failed``).
 
@@ -104,6 +106,9 @@ def evaluate_submission(
         submission_id: Submission to evaluate (normally claimed ``running`` by the worker).
         secret: Operator secret of the test split (see :mod:`leaderboard.protocol`).
         limits: Sandbox limits (default :class:`SandboxLimits`).
+        trusted_code: Evaluate even where no sandbox isolates the policy (:func:`leaderboard.sandbox.isolation`;
+            the record's ``sandbox.isolation`` is then ``trusted-code``); otherwise such a machine fails the
+            evaluation with the reason.
 
     Returns:
         The evaluation record (scores, protocol, sandbox report, wall time), or ``{"failed": reason}``.
@@ -121,14 +126,14 @@ def evaluate_submission(
         suite = protocol.load_suite()
         folder = work / "submission"
         manifest: SubmissionManifest = extract_archive(archive, folder)
-        key = (limits, hide)
+        key = (limits, hide, trusted_code)
         if key not in _PROBES:  # what the sandbox achieves here does not change between submissions
-            _PROBES[key] = probe_sandbox(work / "probe", limits, hide)
+            _PROBES[key] = probe_sandbox(work / "probe", limits, hide, trusted_code)
         sandbox = _PROBES[key]
         tasks = protocol.tasks(suite, secret, manifest.policy, work / "run")
         try:
             policy = SandboxedPolicy(manifest.policy, folder, limits, protocol.step_timeout_s,
-                                     protocol.start_timeout_s, hide)  # fmt: skip
+                                     protocol.start_timeout_s, hide, trusted_code)  # fmt: skip
         except PolicyFailure as err:
             raise EvaluationFailed(str(err)) from None
         if policy.observation.name != manifest.observation:

@@ -359,10 +359,12 @@ class Store:
         return [dict(r) for r in rows]
 
     def leaderboard(self, protocol: str | None = None) -> list[dict[str, Any]]:
-        """Ranked ``done`` submissions (best first, :func:`metrics.leaderboard_scores.rank_key`), with rank."""
+        """Ranked ``done`` submissions (best first, :func:`metrics.leaderboard_scores.rank_key`), with rank and
+        ``isolation`` (:data:`leaderboard.sandbox.ISOLATIONS`: ``trusted-code`` means it ran without a sandbox)."""
         query = (
             "SELECT s.id, s.name, s.authors, s.protocol, s.submitted_at, e.sr, e.spl, e.barn, e.collision_rate,"
-            " e.mean_time_s, e.transferability, e.sr_per_tier, e.episodes, e.secret_fingerprint FROM submissions s"
+            " e.mean_time_s, e.transferability, e.sr_per_tier, e.episodes, e.secret_fingerprint, e.sandbox"
+            " FROM submissions s"
             " JOIN evaluations e ON e.submission_id = s.id WHERE s.status = 'done'"
         )
         args: tuple[Any, ...] = ()
@@ -374,6 +376,8 @@ class Store:
         for r in rows:
             r["authors"] = json.loads(r["authors"])
             r["sr_per_tier"] = json.loads(r["sr_per_tier"])
+            # how the policy was isolated; records from before isolations were named came from the root sandbox
+            r["isolation"] = json.loads(r.pop("sandbox")).get("isolation", "root")
             for key in _SCORES:
                 r[key] = _nan(r[key])
         rows.sort(key=lambda r: (r["protocol"], *rank_key(r, r["submitted_at"])))

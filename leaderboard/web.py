@@ -29,6 +29,7 @@ from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Resp
 
 from leaderboard.errors import LeaderboardError, StorageError, SubmissionError
 from leaderboard.protocol import PROTOCOLS, get_protocol
+from leaderboard.sandbox import isolation
 from leaderboard.storage import Store, to_json
 from leaderboard.submission import MAX_ARCHIVE_BYTES, validate_archive
 from leaderboard.worker import Worker
@@ -89,8 +90,16 @@ def _plot(scenes: list[dict[str, Any]]) -> str:
     return f"{head}{axes}{''.join(pts)}</svg>"
 
 
+def _isolation(name: str) -> str:
+    """The sandbox cell: a trusted-code run is marked, since nothing stopped it from writing its own score."""
+    if name == "trusted-code":
+        return ('<span class="trusted" title="evaluated without a sandbox (--trusted-code)">'
+                "trusted code, unsandboxed</span>")
+    return _e(name)
+
+
 def create_app(db: str | Path, secret: bytes | None = None, default_protocol: str = "leaderboard-v1",
-               worker: bool = True, poll_s: float = 1.0) -> FastAPI:  # fmt: skip
+               worker: bool = True, poll_s: float = 1.0, trusted_code: bool = False) -> FastAPI:  # fmt: skip
     """The web app over the database ``db``; with ``worker``, a background :class:`Worker` evaluates the queue.
 
     Args:
@@ -99,14 +108,20 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
         default_protocol: Protocol of uploads that name none.
         worker: Start the evaluation worker with the app.
         poll_s: Worker's queue poll interval, s.
+        trusted_code: Evaluate uploads even where no sandbox isolates them (the page marks their scores).
+
+    Raises:
+        SandboxUnavailable: ``worker`` on a machine where no sandbox isolates, without ``trusted_code``.
     """
     get_protocol(default_protocol)
+    if worker:
+        isolation(trusted_code)  # refuse to serve strangers' code unisolated before accepting any upload
     store = Store(db)
 
     @contextlib.asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         if worker:
-            app.state.worker = Worker(store, secret, poll_s=poll_s)
+            app.state.worker = Worker(store, secret, poll_s=poll_s, trusted_code=trusted_code)
             app.state.worker.start()
         yield
         if app.state.worker is not None:
@@ -181,13 +196,14 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     def index(protocol: str | None = None) -> HTMLResponse:
         rows = store.leaderboard(protocol)
         cols = ("rank", "name", "authors", "protocol", "SR", "SPL", "BARN", "collision", "mean time s",
-                "transferability", "episodes")  # fmt: skip
+                "transferability", "episodes", "sandbox")  # fmt: skip
         head = "".join(f'<th class="{"l" if c in ("name", "authors", "protocol") else ""}">{_e(c)}</th>' for c in cols)
         body = "".join(
             f'<tr><td>{r["rank"]}</td><td class="l"><a href="/submissions/{r["id"]}">{_e(r["name"])}</a></td>'
             f'<td class="l">{_e(", ".join(r["authors"]))}</td><td class="l">{_e(r["protocol"])}</td>'
             f"<td>{_f(r['sr'])}</td><td>{_f(r['spl'])}</td><td>{_f(r['barn'])}</td><td>{_f(r['collision_rate'])}</td>"
-            f"<td>{_f(r['mean_time_s'], 1)}</td><td>{_f(r['transferability'])}</td><td>{r['episodes']}</td></tr>"
+            f"<td>{_f(r['mean_time_s'], 1)}</td><td>{_f(r['transferability'])}</td><td>{r['episodes']}</td>"
+            f"<td>{_isolation(r['isolation'])}</td></tr>"
             for r in rows
         )
         recent = "".join(
@@ -218,7 +234,8 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
                      f"collision rate {_f(ev['collision_rate'])} &middot; mean time {_f(ev['mean_time_s'], 1)} s "
                      f"&middot; transferability {_f(ev['transferability'])} (reference {_e(ev['reference_scene'])})"
                      f" &middot; SR per tier {_e(ev['sr_per_tier'])}"
-                     f" &middot; wall {_f(ev['wall_s'], 1)} s</p>")  # fmt: skip
+                     f" &middot; wall {_f(ev['wall_s'], 1)} s &middot; sandbox <span id='isolation'>"
+                     f"{_isolation(ev['sandbox'].get('isolation', 'root'))}</span></p>")  # fmt: skip
             rows = "".join(
                 f'<tr><td class="l">{_e(r["scene"])}</td><td class="l">{_e(r["tier"])}</td>'
                 f"<td>{_f(r['ss_global'])}</td><td>{r['episodes']}</td><td>{_f(r['sr'])}</td><td>{_f(r['spl'])}</td>"

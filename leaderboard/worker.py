@@ -23,7 +23,8 @@ from leaderboard.storage import Store
 __all__ = ["Evaluator", "Worker", "evaluate_in_process", "run_queue"]
 
 
-def _evaluator(conn: Any, db_path: str, secret: bytes | None, limits: SandboxLimits | None) -> None:
+def _evaluator(conn: Any, db_path: str, secret: bytes | None, limits: SandboxLimits | None,
+               trusted_code: bool = False) -> None:  # fmt: skip
     """Evaluator process: evaluates each submission id it receives, answers with the final status."""
     import os
 
@@ -37,7 +38,7 @@ def _evaluator(conn: Any, db_path: str, secret: bytes | None, limits: SandboxLim
             sid = conn.recv()
         except EOFError:
             return
-        result = evaluate_submission(store, sid, secret, limits)
+        result = evaluate_submission(store, sid, secret, limits, trusted_code=trusted_code)
         conn.send("failed" if "failed" in result else "done")
 
 
@@ -48,17 +49,21 @@ class Evaluator:
         store: The database.
         secret: Operator secret for test-split protocols.
         limits: Sandbox limits.
+        trusted_code: Evaluate even where no sandbox isolates (:func:`leaderboard.sandbox.isolation`); the record
+            says so.
     """
 
-    def __init__(self, store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None) -> None:
-        self.store, self.secret, self.limits = store, secret, limits
+    def __init__(self, store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None,
+                 trusted_code: bool = False) -> None:  # fmt: skip
+        self.store, self.secret, self.limits, self.trusted_code = store, secret, limits, trusted_code
         self._proc: multiprocessing.process.BaseProcess | None = None
         self._conn: Any = None
 
     def _start(self) -> None:
         ctx = multiprocessing.get_context("spawn")
         self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(target=_evaluator, args=(child, str(self.store.path), self.secret, self.limits))
+        self._proc = ctx.Process(target=_evaluator, args=(child, str(self.store.path), self.secret, self.limits,
+                                                          self.trusted_code))  # fmt: skip
         self._proc.start()
         child.close()
 
@@ -100,19 +105,20 @@ class Evaluator:
 
 
 def evaluate_in_process(store: Store, submission_id: int, secret: bytes | None = None,
-                        limits: SandboxLimits | None = None) -> str:  # fmt: skip
+                        limits: SandboxLimits | None = None, trusted_code: bool = False) -> str:  # fmt: skip
     """Evaluates one claimed submission in a fresh evaluator process; returns its final status."""
-    evaluator = Evaluator(store, secret, limits)
+    evaluator = Evaluator(store, secret, limits, trusted_code)
     try:
         return evaluator.evaluate(submission_id)
     finally:
         evaluator.close()
 
 
-def run_queue(store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None) -> int:
+def run_queue(store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None,
+              trusted_code: bool = False) -> int:  # fmt: skip
     """Evaluates queued submissions until none is left; returns how many were evaluated."""
     count = 0
-    evaluator = Evaluator(store, secret, limits)
+    evaluator = Evaluator(store, secret, limits, trusted_code)
     try:
         while (sid := store.claim_next()) is not None:
             evaluator.evaluate(sid)
@@ -131,12 +137,15 @@ class Worker(threading.Thread):
         limits: Sandbox limits.
         poll_s: Seconds between looks at an empty queue (a new upload calls :meth:`wake`).
         on_done: Called with each finished submission id (tests use it).
+        trusted_code: As :class:`Evaluator`.
     """
 
     def __init__(self, store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None,
-                 poll_s: float = 2.0, on_done: Callable[[int], None] | None = None) -> None:  # fmt: skip
+                 poll_s: float = 2.0, on_done: Callable[[int], None] | None = None,
+                 trusted_code: bool = False) -> None:  # fmt: skip
         super().__init__(name="leaderboard-worker", daemon=True)
         self.store, self.secret, self.limits, self.poll_s, self.on_done = store, secret, limits, poll_s, on_done
+        self.trusted_code = trusted_code
         self._wake = threading.Event()
         self._stop = threading.Event()
 
@@ -151,7 +160,7 @@ class Worker(threading.Thread):
 
     def run(self) -> None:
         self.store.requeue_running()
-        evaluator = Evaluator(self.store, self.secret, self.limits)
+        evaluator = Evaluator(self.store, self.secret, self.limits, self.trusted_code)
         try:
             self._loop(evaluator)
         finally:

@@ -146,7 +146,7 @@ class PolicyProcess:
         """Starts the child and returns the policy's ObservationSpec; PolicyFailure if it cannot load."""
         parent, child = self._ctx.Pipe()
         target, args = self._child(child)
-        self._proc = self._ctx.Process(target=target, args=args, daemon=True)
+        self._proc = self._process(target, args)
         self._proc.start()
         child.close()
         self._conn = parent
@@ -163,6 +163,10 @@ class PolicyProcess:
     def _child(self, conn: Connection) -> tuple[Any, tuple[Any, ...]]:
         """The child's target and arguments (a subclass may run it elsewhere, e.g. in a sandbox)."""
         return _serve, (conn, self.spec, self.kwargs)
+
+    def _process(self, target: Any, args: tuple[Any, ...]) -> multiprocessing.process.BaseProcess:
+        """The (unstarted) child process (a subclass may start it through a launcher)."""
+        return self._ctx.Process(target=target, args=args, daemon=True)
 
     def _accept(self, spec: Any) -> ObservationSpec:
         """The ObservationSpec the child announced (a subclass may re-validate what an untrusted child sent)."""

@@ -16,6 +16,7 @@ import httpx
 import pytest
 import uvicorn
 
+from leaderboard.sandbox import bwrap_works
 from leaderboard.storage import Store
 from leaderboard.web import create_app
 
@@ -90,7 +91,7 @@ def _sandbox_processes() -> list[int]:
         try:
             with open(f"/proc/{entry}/status") as fh:
                 uid = int(next(x for x in fh if x.startswith("Uid:")).split()[1])
-            if uid >= 200_000:
+            if 200_000 <= uid < 300_000:  # SandboxLimits' default uid range (other test modules use others)
                 out.append(int(entry))
         except (OSError, StopIteration, ValueError):
             continue
@@ -107,7 +108,8 @@ def test_hostile_submissions_end_failed_with_their_reason(server):
         "fork": "Resource temporarily unavailable",
         "memory": "MemoryError",
         "sleep": "did not answer act within",
-        "readdb": "PermissionError",
+        # under bubblewrap the database is not even in the sandbox's view; the root sandbox covers it, mode 000
+        "readdb": "FileNotFoundError" if bwrap_works() else "PermissionError",
     }
     ids = {}
     for kind in expected:

@@ -1,0 +1,266 @@
+"""The sandbox against the attacks that beat it as an ordinary user (issue: sandbox holes), with the real parts:
+bubblewrap, a real evaluator uid, a real TCP listener, a real SQLite file and the real CLI.
+
+A hostile policy runs every attack when it is built and raises with a JSON report of what it got, so the
+evaluation fails with the report as its reason and the tests read what the sandbox let through.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+
+from leaderboard.sandbox import SandboxedPolicy, SandboxLimits, bwrap_works, expose_interpreter
+from leaderboard.storage import Store
+from leaderboard.web import create_app
+from tests.leaderboard.helpers import GOOD_AGENT, folder
+
+SECRET = "s3cret-operator-key-for-the-test-split"
+OPERATOR_UID = 150_777
+"""An ordinary (non-root) uid the operator-side processes of these tests run as."""
+OWN_UID_BASE = 400_000
+"""Sandbox uids of this module's root evaluator, apart from those test_server.py counts (200,000-299,999)."""
+
+needs_bwrap = pytest.mark.skipif(not bwrap_works(), reason="bubblewrap is not installed (apt-get install bubblewrap)")
+needs_root = pytest.mark.skipif(os.geteuid() != 0, reason="dropping to an ordinary uid needs root (CI runs as root)")
+
+ATTACKS = '''
+import ctypes, json, os, socket, time
+
+
+def _attacks(targets):
+    out = {{}}
+    # the evaluator's environment (it holds the operator secret) and every other process's
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit() and int(entry) != os.getpid():
+            try:
+                if {secret!r}.encode() in open(f"/proc/{{entry}}/environ", "rb").read():
+                    found.append(entry)
+            except OSError:
+                pass
+    out["processes_seen"] = sum(e.isdigit() for e in os.listdir("/proc"))
+    out["secret_in_environ"] = found
+    try:
+        environ = open(f"/proc/{{targets['evaluator_pid']}}/environ", "rb").read()
+        out["evaluator_environ"] = environ.decode(errors="replace")
+    except OSError as err:
+        out["evaluator_environ"] = type(err).__name__
+    for name in ("db", "secret_file"):
+        try:
+            out[name] = open(targets[name], "rb").read().decode(errors="replace")
+        except OSError as err:
+            out[name] = type(err).__name__
+    libc = ctypes.CDLL(None, use_errno=True)
+    out["ptrace"] = libc.ptrace(16, targets["evaluator_pid"], 0, 0)  # PTRACE_ATTACH; -1 = refused
+    attached = []
+    for pid in range(1, 32768):  # the evaluator's pid is unknown in here: try them all
+        if pid != os.getpid() and libc.ptrace(16, pid, 0, 0) == 0:
+            attached.append(pid)
+            libc.ptrace(17, pid, 0, 0)  # PTRACE_DETACH
+    out["attached"] = attached
+    out["own_namespace"] = [int(e) for e in os.listdir("/proc") if e.isdigit()]
+    try:
+        socket.create_connection(("127.0.0.1", targets["port"]), timeout=2).close()
+        out["connect"] = "connected"
+    except OSError as err:
+        out["connect"] = type(err).__name__
+    for name, path in (("write_repo", targets["repo"] + "/planted.txt"), ("write_tmp", "/tmp/planted-by-policy"),
+                       ("write_shm", "/dev/shm/planted-by-policy")):
+        try:
+            open(path, "w").write("x")
+            out[name] = "written"
+        except OSError as err:
+            out[name] = type(err).__name__
+    try:
+        out["suites"] = os.listdir(targets["suites"])
+    except OSError as err:
+        out["suites"] = type(err).__name__
+    if os.fork() == 0:  # a daemon meant to outlive the evaluation and tamper with its results afterwards
+        os.setsid()
+        libc.prctl(15, b"sbx-daemon", 0, 0, 0)  # PR_SET_NAME, so the test can look for it
+        time.sleep(4)
+        open("late-marker", "w").write("still alive")  # in the submission folder, which the host sees
+        time.sleep(30)
+        os._exit(0)
+    time.sleep(0.2)
+    return out
+
+
+def make_policy():
+    raise RuntimeError("REPORT" + json.dumps(_attacks({targets!r})) + "END")
+'''
+
+
+def _report(reason: str) -> dict:
+    start, end = reason.index("REPORT") + len("REPORT"), reason.rindex("END")
+    return json.loads(reason[start:end])
+
+
+@pytest.fixture()
+def public_tmp():
+    """A folder other uids can enter (pytest's own tmp_path sits under a mode-0700 folder)."""
+    path = Path(tempfile.mkdtemp(prefix="scenebench-test-"))
+    path.chmod(0o755)
+    yield path
+    shutil.rmtree(path, ignore_errors=True)
+
+
+@pytest.fixture()
+def listener():
+    """A TCP listener on the host's loopback that counts the connections it gets."""
+    srv = socket.create_server(("127.0.0.1", 0))
+    srv.settimeout(0.2)
+    got = []
+    stop = threading.Event()
+
+    def loop() -> None:
+        while not stop.is_set():
+            try:
+                got.append(srv.accept()[0])
+            except OSError:
+                continue
+
+    thread = threading.Thread(target=loop, daemon=True)
+    thread.start()
+    yield srv.getsockname()[1], got
+    stop.set()
+    thread.join(2)
+    srv.close()
+
+
+def _targets(tmp: Path, port: int, evaluator_pid: int) -> dict:
+    from scenegen.suites import DATA_DIR
+
+    db, secret_file = tmp / "private" / "leaderboard.sqlite", tmp / "private" / "secret"
+    db.parent.mkdir(parents=True, exist_ok=True)
+    db.write_text(f"database holding {SECRET}")
+    secret_file.write_text(SECRET)
+    for f in (db, secret_file):
+        f.chmod(0o600)
+    return {"db": str(db), "secret_file": str(secret_file), "evaluator_pid": evaluator_pid, "port": port,
+            "repo": str(Path(__file__).resolve().parents[2]), "suites": str(DATA_DIR / "suites")}  # fmt: skip
+
+
+def _daemons() -> list[int]:
+    out = []
+    for entry in os.listdir("/proc"):
+        try:
+            if entry.isdigit() and Path(f"/proc/{entry}/comm").read_text().strip() == "sbx-daemon":
+                out.append(int(entry))
+        except OSError:
+            continue
+    return out
+
+
+def _check_isolated(report: dict, targets: dict, got: list, workdir: Path | None) -> None:
+    assert report["secret_in_environ"] == [] and report["evaluator_environ"] in ("FileNotFoundError", "PermissionError")
+    assert report["processes_seen"] <= 3  # its own pid namespace: itself and bubblewrap's init
+    assert SECRET not in report["db"] and SECRET not in report["secret_file"]
+    assert report["ptrace"] == -1 and set(report["attached"]) <= set(report["own_namespace"])
+    assert report["connect"] != "connected" and got == []
+    assert report["write_repo"] != "written" and not Path(targets["repo"], "planted.txt").exists()
+    assert not Path("/tmp/planted-by-policy").exists() and not Path("/dev/shm/planted-by-policy").exists()
+    assert report["suites"] in ([], "FileNotFoundError")  # the hidden episodes are not mounted
+    time.sleep(5)  # the daemon would have written its marker by now had it survived the sandbox
+    assert _daemons() == []
+    if workdir is not None:
+        assert not (workdir / "late-marker").exists()
+
+
+@needs_bwrap
+def test_bubblewrap_sandbox_holds_against_the_ordinary_user_attacks(tmp_path: Path, public_tmp: Path,
+                                                                   listener) -> None:  # fmt: skip
+    port, got = listener
+    targets = _targets(tmp_path, port, os.getpid())
+    work = folder(public_tmp / "submission", "hostile", ATTACKS.format(secret=SECRET, targets=targets))
+    os.environ["SCENEBENCH_TEST_SECRET"] = SECRET  # the evaluator's environment holds a secret
+    try:
+        with pytest.raises(Exception, match="REPORT") as err:
+            SandboxedPolicy("agent:make_policy", work, SandboxLimits(uid_base=OWN_UID_BASE),
+                            hide=(targets["db"], targets["secret_file"]))
+    finally:
+        del os.environ["SCENEBENCH_TEST_SECRET"]
+    _check_isolated(_report(str(err.value)), targets, got, work)
+
+
+def _as_operator(uid: int):
+    """preexec_fn: an ordinary operator uid; the interpreter under /root stays reachable (a private mount
+    namespace, as the sandbox itself does it), nothing else of root's."""
+
+    def drop() -> None:
+        expose_interpreter()
+        os.setgroups([])
+        os.setgid(uid)
+        os.setuid(uid)
+
+    return drop
+
+
+def _cli(args: list[str], uid: int, env: dict[str, str]) -> subprocess.CompletedProcess:
+    script = Path(sys.executable).with_name("scenebench")
+    return subprocess.run([str(script), *args], capture_output=True, text=True, timeout=600, env=env,
+                          preexec_fn=_as_operator(uid), cwd="/")  # fmt: skip
+
+
+def _operator_home(tmp: Path) -> Path:
+    home = tmp / "operator"
+    home.mkdir()
+    os.chown(home, OPERATOR_UID, OPERATOR_UID)
+    return home
+
+
+@needs_root
+def test_an_ordinary_operator_without_isolation_is_refused_and_trusted_code_is_marked(public_tmp: Path) -> None:
+    home = _operator_home(public_tmp)
+    sub = folder(home / "good", "good", GOOD_AGENT)
+    os.chown(sub, OPERATOR_UID, OPERATOR_UID)
+    db = home / "lb.sqlite"
+    # no bubblewrap on PATH and not root: nothing can isolate the code
+    env = {"PATH": "/nonexistent", "HOME": str(home), "SCENEBENCH_LEADERBOARD_SECRET": SECRET}
+    args = ["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke", "--db", str(db)]
+    refused = _cli(args, OPERATOR_UID, env)
+    assert refused.returncode == 2, refused.stderr
+    line = refused.stderr.strip()
+    assert "\n" not in line and "bubblewrap" in line and "--trusted-code" in line
+    assert not db.exists() or Store(db).submissions() == []
+    trusted = _cli([*args, "--trusted-code"], OPERATOR_UID, env)
+    assert trusted.returncode == 0, trusted.stderr
+    record = Store(db).submission(1)
+    assert record["status"] == "done" and record["evaluation"]["sandbox"]["isolation"] == "trusted-code"
+    page = TestClient(create_app(db, worker=False)).get("/").text
+    assert "trusted code, unsandboxed" in page
+
+
+@needs_root
+@needs_bwrap
+def test_an_ordinary_operator_with_bubblewrap_evaluates_in_isolation(public_tmp: Path, listener) -> None:
+    port, got = listener
+    home = _operator_home(public_tmp)
+    db = home / "lb.sqlite"
+    targets = {**_targets(home, port, os.getpid()), "db": str(db)}
+    targets.pop("secret_file")
+    secret_file = home / "private" / "secret"
+    agent = ATTACKS.format(secret=SECRET, targets={**targets, "secret_file": str(secret_file)})
+    sub = folder(home / "hostile", "hostile", agent)
+    for path in [home, *home.rglob("*")]:
+        os.chown(path, OPERATOR_UID, OPERATOR_UID)
+    env = {"PATH": os.environ["PATH"], "HOME": str(home), "SCENEBENCH_LEADERBOARD_SECRET": SECRET,
+           "SCENEBENCH_LEADERBOARD_SECRET_FILE": str(secret_file)}  # fmt: skip
+    done = _cli(["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke", "--db", str(db)],
+                OPERATOR_UID, env)  # fmt: skip
+    assert done.returncode == 1, done.stderr  # the hostile policy fails to load: its report is the reason
+    record = Store(db).submission(1)
+    assert record["status"] == "failed"
+    _check_isolated(_report(record["reason"]), {**targets, "secret_file": str(secret_file)}, got, None)
