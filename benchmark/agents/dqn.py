@@ -28,6 +28,7 @@ from benchmark.agents.curriculum import Curriculum
 from benchmark.agents.folder import (
     Curve,
     interrupted,
+    load_checkpoint,
     prepare_folder,
     save_torch,
     set_learning_rate,
@@ -76,14 +77,14 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
     global_step, episode = 0, 0
     if resuming:
-        state = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)
+        state = load_checkpoint(out / "checkpoints" / "latest.pt")
         q_network.load_state_dict(state["q"])
         target_network.load_state_dict(state["target"])
         optimizer.load_state_dict(state["optimizer"])
         set_learning_rate(optimizer, config.learning_rate)
         rng.bit_generator.state = state["rng"]
         env.np_random.bit_generator.state = state["env_rng"]
-        visits.counts[:] = state["visits"]
+        visits.counts[:] = np.asarray(state["visits"])  # a tensor (a numpy array in older checkpoints)
         outcomes.extend(state["outcomes"])
         global_step, episode = state["global_step"], state["episode"]
         buffer.load(out / "checkpoints" / "latest_replay.npz")
@@ -96,7 +97,7 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
             "optimizer": optimizer.state_dict(),
             "rng": rng.bit_generator.state,
             "env_rng": env.np_random.bit_generator.state,
-            "visits": visits.counts.copy(),
+            "visits": torch.from_numpy(visits.counts.copy()),
             "outcomes": list(outcomes),
             "global_step": global_step,
             "episode": episode,

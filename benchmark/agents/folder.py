@@ -20,7 +20,8 @@ from benchmark.agents.config import AgentConfig, AgentConfigError, config_from_d
 from benchmark.env import package_version
 
 __all__ = [
-    "CURVE_FIELDS", "RESUMABLE_FIELDS", "Curve", "load_config", "prepare_folder", "save_torch", "set_learning_rate",
+    "CURVE_FIELDS", "RESUMABLE_FIELDS", "Curve", "load_checkpoint", "load_config", "prepare_folder", "save_torch",
+    "set_learning_rate",
 ]  # fmt: skip
 
 CURVE_FIELDS = ("episode", "steps", "total_steps", "return", "outcome", "rolling_sr", "exploration", "loss")
@@ -83,7 +84,7 @@ def prepare_folder(out: Path, config: AgentConfig, resume: bool) -> bool:
         copies = old_meta.get("selection_copies")
         changes = {k: [old.get(k), new[k]] for k in sorted(new) if old.get(k) != new[k]}
         if changes:
-            step = int(torch.load(latest, weights_only=False, map_location="cpu")["global_step"])
+            step = int(load_checkpoint(latest)["global_step"])
             resumes.append({"global_step": step, "changed": changes, "git_commit": _git_commit()})
     elif (out / "config.json").exists() and not resume:
         raise AgentConfigError(f"{str(out)!r} already holds an agent; pass --resume or choose another --out")
@@ -134,6 +135,33 @@ def set_learning_rate(optimizer: torch.optim.Optimizer, lr: float) -> None:
     """Sets every parameter group's rate: a restored optimiser state carries the old one, and a resume may change it."""
     for group in optimizer.param_groups:
         group["lr"] = lr
+
+
+_MULTIARRAY = np._core.multiarray if hasattr(np, "_core") else np.core.multiarray  # numpy 2 renamed core
+_NUMPY_ARRAYS = (_MULTIARRAY._reconstruct, np.ndarray, np.dtype, np.dtypes.Int64DType, np.dtypes.Int32DType,
+                 np.dtypes.UInt32DType, np.dtypes.UInt8DType, np.dtypes.Float32DType, np.dtypes.Float64DType)
+"""What a checkpoint may hold besides tensors and plain data: numpy arrays (visit grids of checkpoints written before
+they were stored as tensors). Rebuilding an array runs no code of the file's choosing."""
+
+
+def load_checkpoint(path: Path) -> dict[str, Any]:
+    """A training checkpoint, loaded with ``weights_only=True``: tensors, plain data and numpy arrays only, so a
+    planted or tampered file cannot run code (``weights_only=False`` unpickles any object).
+
+    Raises:
+        AgentConfigError: the file holds anything else, or is not a checkpoint.
+    """
+    try:
+        with torch.serialization.safe_globals(list(_NUMPY_ARRAYS)):
+            state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # UnpicklingError, RuntimeError of a corrupt zip, EOFError, ...
+        first = str(err).strip().splitlines()[0][:200] if str(err).strip() else type(err).__name__
+        raise AgentConfigError(f"{str(path)!r} is not a checkpoint of plain data and tensors ({first}); it is not "
+                               "loaded, since unpickling anything else could run code: retrain or restore the file"
+                               ) from None
+    if not isinstance(state, dict):
+        raise AgentConfigError(f"{str(path)!r} holds a {type(state).__name__}, not a checkpoint dict")
+    return state
 
 
 def save_torch(obj: Any, path: Path) -> None:

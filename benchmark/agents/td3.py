@@ -26,6 +26,7 @@ from benchmark.agents.dqn import linear_schedule
 from benchmark.agents.folder import (
     Curve,
     interrupted,
+    load_checkpoint,
     prepare_folder,
     save_torch,
     set_learning_rate,
@@ -87,14 +88,14 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     }  # fmt: skip
     global_step, episode, updates = 0, 0, 0
     if resuming:
-        state = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)
+        state = load_checkpoint(out / "checkpoints" / "latest.pt")
         for name, module in modules.items():
             module.load_state_dict(state[name])
         set_learning_rate(actor_optimizer, config.actor_learning_rate)
         set_learning_rate(critic_optimizer, config.critic_learning_rate)
         rng.bit_generator.state = state["rng"]
         env.np_random.bit_generator.state = state["env_rng"]
-        visits.counts[:] = state["visits"]
+        visits.counts[:] = np.asarray(state["visits"])  # a tensor (a numpy array in older checkpoints)
         outcomes.extend(state["outcomes"])
         global_step, episode, updates = state["global_step"], state["episode"], state["updates"]
         buffer.load(out / "checkpoints" / "latest_replay.npz")
@@ -103,8 +104,9 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     def checkpoint() -> None:
         state = {name: module.state_dict() for name, module in modules.items()}
         state.update(
-            rng=rng.bit_generator.state, env_rng=env.np_random.bit_generator.state, visits=visits.counts.copy(),
-            outcomes=list(outcomes), global_step=global_step, episode=episode, updates=updates,
+            rng=rng.bit_generator.state, env_rng=env.np_random.bit_generator.state,
+            visits=torch.from_numpy(visits.counts.copy()), outcomes=list(outcomes), global_step=global_step,
+            episode=episode, updates=updates,
         )  # fmt: skip
         weights = {"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()}
         step_state = {**weights, "global_step": global_step, "visits": torch.from_numpy(visits.counts.copy())}
