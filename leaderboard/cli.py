@@ -8,11 +8,12 @@ stderr with exit code 2.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import tempfile
 from pathlib import Path
 
-from leaderboard.protocol import PROTOCOLS, load_secret
+from leaderboard.protocol import PROTOCOLS, SECRET_FILE_ENV, load_secret
 from leaderboard.sandbox import isolation
 from leaderboard.storage import Store, default_db_path, to_json
 from leaderboard.submission import read_submission
@@ -113,6 +114,9 @@ def _cmd_serve(args: argparse.Namespace) -> int:
 
     from leaderboard.web import create_app
 
+    if args.secret_file:
+        # the evaluator hides the file named by this variable from every sandbox (and reads the secret from it)
+        os.environ[SECRET_FILE_ENV] = str(Path(args.secret_file).resolve())
     app = create_app(args.db, load_secret(args.secret_file), default_protocol=args.protocol,
                      trusted_code=args.trusted_code)  # fmt: skip
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")

@@ -40,9 +40,12 @@ from scenegen.suites import Suite
 LANE_SLOTS = 8
 """Episodes evaluated at once against one sandboxed policy process (:func:`benchmark.worker.run_lane`)."""
 
-__all__ = ["evaluate_submission", "scene_similarities"]
+__all__ = ["REASON_CHARS", "evaluate_submission", "public_reason", "scene_similarities"]
 
 _PROBES: dict[Any, dict[str, Any]] = {}
+_SECRET_FILES: set[str] = set()
+"""Secret files named by ``$SCENEBENCH_LEADERBOARD_SECRET_FILE`` in this process: hidden from every later sandbox
+too (the variable itself is removed before the first one starts)."""
 
 
 def scene_similarities(store: Store, protocol: Protocol, suite: Suite, reference: str) -> dict[str, float]:
@@ -61,6 +64,23 @@ def scene_similarities(store: Store, protocol: Protocol, suite: Suite, reference
             store.cache_similarity(reference, scene, params, value)
         out[scene] = value
     return out
+
+
+REASON_CHARS = 2000
+"""Longest failure reason published: a submission controls much of that text (its exceptions)."""
+
+
+def public_reason(text: str, secret: bytes | None) -> str:
+    """A failure reason fit for the public page: the operator secret redacted wherever it appears (raw, stripped, or
+    hex-encoded), control characters replaced, at most :data:`REASON_CHARS` characters. The page escapes it."""
+    if secret:
+        raw = secret.decode("utf-8", errors="ignore")
+        for form in sorted({raw, raw.strip(), secret.hex()}, key=len, reverse=True):
+            if len(form) >= 4:
+                text = text.replace(form, "[redacted]")
+    text = "".join(c if c.isprintable() or c in "\n\t" else "?" for c in text)
+    tail = " ... (truncated)"
+    return text if len(text) <= REASON_CHARS else text[: REASON_CHARS - len(tail)] + tail
 
 
 def _scene_rows(rows: list[dict[str, Any]], tiers: dict[str, str], ss: dict[str, float]) -> list[dict[str, Any]]:
@@ -114,8 +134,9 @@ def evaluate_submission(
         The evaluation record (scores, protocol, sandbox report, wall time), or ``{"failed": reason}``.
     """
     start = time.monotonic()
-    secret_file = os.environ.get(SECRET_FILE_ENV)
-    hide = (*store.private_files, *([secret_file] if secret_file else []))
+    if os.environ.get(SECRET_FILE_ENV):
+        _SECRET_FILES.add(str(Path(os.environ[SECRET_FILE_ENV]).resolve()))
+    hide = (*store.private_files, *sorted(_SECRET_FILES))
     for name in (SECRET_ENV, SECRET_FILE_ENV):
         os.environ.pop(name, None)  # the sandboxed child inherits this process's environment
     work = Path(tempfile.mkdtemp(prefix="scenebench-eval-"))
@@ -159,6 +180,7 @@ def evaluate_submission(
         return record
     except (EvaluationFailed, ScenebenchError) as err:
         reason = str(err) if isinstance(err, EvaluationFailed) else f"{type(err).__name__}: {err}"
+        reason = public_reason(reason, secret)
         store.fail(submission_id, reason)
         return {"failed": reason}
     finally:

@@ -264,3 +264,71 @@ def test_an_ordinary_operator_with_bubblewrap_evaluates_in_isolation(public_tmp:
     record = Store(db).submission(1)
     assert record["status"] == "failed"
     _check_isolated(_report(record["reason"]), {**targets, "secret_file": str(secret_file)}, got, None)
+
+
+READ_SECRET = GOOD_AGENT.replace(
+    "def make_policy():\n", "def make_policy():\n    raise RuntimeError('READ:' + open({path!r}).read())\n"
+)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@needs_root
+def test_serve_secret_file_stays_hidden_from_every_submission_and_never_reaches_the_page(public_tmp: Path) -> None:
+    # The root sandbox (no bubblewrap on PATH), where a world-readable secret file was readable unless hidden.
+    secret_file = public_tmp / "secret.txt"
+    secret_file.write_text(SECRET + "\n")
+    secret_file.chmod(0o644)
+    db = public_tmp / "lb.sqlite"
+    token = Store(db).add_token("tester")
+    port = _free_port()
+    script = Path(sys.executable).with_name("scenebench")
+    env = {"PATH": "/nonexistent", "HOME": str(public_tmp)}
+    server = subprocess.Popen([str(script), "leaderboard", "serve", "--db", str(db), "--port", str(port),
+                               "--secret-file", str(secret_file), "--protocol", "leaderboard-smoke"], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
+    try:
+        import httpx
+
+        from tests.leaderboard.helpers import submission
+
+        url = f"http://127.0.0.1:{port}"
+        for _ in range(200):
+            try:
+                httpx.get(url + "/api/leaderboard", timeout=1)
+                break
+            except httpx.HTTPError:
+                time.sleep(0.1)
+        agent = READ_SECRET.format(path=str(secret_file))
+        ids = []
+        for i in range(2):  # the second one runs in the same long-lived evaluator as the first
+            r = httpx.post(url + "/api/submissions", files={"file": ("s.tar.gz", submission(f"reader{i}", agent))},
+                           data={"protocol": "leaderboard-smoke"}, headers={"Authorization": f"Bearer {token}"},
+                           timeout=60)  # fmt: skip
+            assert r.status_code == 201, r.text
+            ids.append(r.json()["id"])
+        deadline = time.time() + 240
+        while time.time() < deadline and any(Store(db).submission(i)["status"] in ("queued", "running") for i in ids):
+            time.sleep(1)
+        for sid in ids:
+            s = Store(db).submission(sid)
+            assert s["status"] == "failed" and "READ:" not in s["reason"], s["reason"]  # it could not even open it
+            assert SECRET not in httpx.get(f"{url}/submissions/{sid}", timeout=10).text
+    finally:
+        server.terminate()
+        server.wait(20)
+
+
+def test_failure_reasons_are_redacted_bounded_and_printable() -> None:
+    from leaderboard.scoring import REASON_CHARS, public_reason
+
+    secret = SECRET.encode()
+    text = f"boom {SECRET} and hex {secret.hex()} and \x1b[31mred\x00" + "x" * 5000
+    out = public_reason(text, secret)
+    assert SECRET not in out and secret.hex() not in out and out.count("[redacted]") == 2
+    assert "\x1b" not in out and "\x00" not in out and len(out) <= REASON_CHARS
+    assert public_reason("plain", None) == "plain"
