@@ -314,8 +314,10 @@ class Store:
         """A submission with its status, evaluation, per-scene and per-episode results (JSON-ready).
 
         Raises:
-            StorageError: no such submission.
+            StorageError: no such submission (also for an id no SQLite integer can hold).
         """
+        if not (isinstance(submission_id, int) and 1 <= submission_id < 2**63):
+            raise StorageError(f"no submission {submission_id!r}; ids are positive integers (see leaderboard list)")
         with self.connect() as conn:
             row = conn.execute(
                 "SELECT s.id, s.name, s.authors, s.contact, s.policy, s.observation, s.protocol, s.status, s.reason,"

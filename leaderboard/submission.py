@@ -81,7 +81,14 @@ class SubmissionManifest:
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.__dict__.items()}
 
 
-def _text(doc: dict, key: str, required: bool = True, limit: int = 200) -> str | None:
+MAX_TEXT = 200
+"""Longest manifest string (name, contact, author, path): every page of the leaderboard shows some of them."""
+MAX_AUTHORS = 20
+MAX_NAME_BYTES = 255
+"""Longest archive member name component, bytes (the file system's own limit)."""
+
+
+def _text(doc: dict, key: str, required: bool = True, limit: int = MAX_TEXT) -> str | None:
     value = doc.get(key)
     if value is None:
         if required:
@@ -123,6 +130,9 @@ def parse_manifest(text: str, root: Path | None = None) -> SubmissionManifest:
     authors = doc.get("authors")
     if not (isinstance(authors, list) and authors and all(isinstance(a, str) and a.strip() for a in authors)):
         raise SubmissionError(f"{MANIFEST_NAME}: 'authors' must be a non-empty list of names")
+    if len(authors) > MAX_AUTHORS or any(len(a) > MAX_TEXT for a in authors):
+        raise SubmissionError(f"{MANIFEST_NAME}: 'authors' may list at most {MAX_AUTHORS} names of at most "
+                              f"{MAX_TEXT} characters each")  # fmt: skip
     policy = _text(doc, "policy")
     assert policy is not None
     if not _ENTRY.match(policy):
@@ -156,6 +166,9 @@ def _check_member(member: tarfile.TarInfo) -> PurePosixPath:
         raise SubmissionError(f"archive member {name!r} is a device or FIFO; only files and folders are allowed")
     if not (member.isfile() or member.isdir()):
         raise SubmissionError(f"archive member {name!r} is not a regular file or folder")
+    if len(name) > 1024 or any(len(part.encode()) > MAX_NAME_BYTES for part in path.parts):
+        raise SubmissionError(f"archive member {name[:80]!r}... has a name longer than {MAX_NAME_BYTES} bytes per "
+                              "folder or file (1024 in all); shorten it")  # fmt: skip
     return path
 
 
@@ -194,6 +207,20 @@ def _strip_root(paths: list[PurePosixPath]) -> int:
     return 1 if len(tops) == 1 else 0
 
 
+def _unpack(tar: tarfile.TarFile, member: tarfile.TarInfo, target: Path) -> None:
+    if member.isdir():
+        target.mkdir(parents=True, exist_ok=True)
+        return
+    target.parent.mkdir(parents=True, exist_ok=True)
+    source = tar.extractfile(member)
+    if source is None:
+        raise SubmissionError(f"archive member {member.name!r} cannot be read")
+    fd = os.open(target, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_NOFOLLOW, 0o644)
+    with os.fdopen(fd, "wb") as out:
+        while chunk := source.read(1 << 20):
+            out.write(chunk)
+
+
 def extract_archive(data: bytes, dest: Path) -> SubmissionManifest:
     """Validates a ``.tar.gz`` submission and unpacks it into the empty-or-new folder ``dest``.
 
@@ -212,17 +239,11 @@ def extract_archive(data: bytes, dest: Path) -> SubmissionManifest:
             target = root.joinpath(*parts)
             if root not in target.resolve().parents:
                 raise SubmissionError(f"archive member {member.name!r} resolves outside the submission")
-            if member.isdir():
-                target.mkdir(parents=True, exist_ok=True)
-                continue
-            target.parent.mkdir(parents=True, exist_ok=True)
-            source = tar.extractfile(member)
-            if source is None:
-                raise SubmissionError(f"archive member {member.name!r} cannot be read")
-            fd = os.open(target, os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_NOFOLLOW, 0o644)
-            with os.fdopen(fd, "wb") as out:
-                while chunk := source.read(1 << 20):
-                    out.write(chunk)
+            try:
+                _unpack(tar, member, target)
+            except OSError as err:  # a file where a folder must go, a folder where a file must go, ...
+                raise SubmissionError(f"archive member {member.name!r} cannot be unpacked ({err.strerror}): a file "
+                                      "and a folder of one name, or a file under a file; fix the archive") from None
     manifest = root / MANIFEST_NAME
     if not manifest.is_file():
         raise SubmissionError(f"the archive holds no {MANIFEST_NAME} at its root")
@@ -260,7 +281,11 @@ def pack_folder(folder: Path) -> bytes:
                 if count > MAX_MEMBERS or total > MAX_UNPACKED_BYTES:
                     raise SubmissionError(f"{str(folder)!r} exceeds {MAX_MEMBERS} files or {MAX_UNPACKED_BYTES} bytes")
                 if stat.S_ISREG(mode):
-                    tar.add(path, arcname=str(path.relative_to(folder)), recursive=False)
+                    try:
+                        tar.add(path, arcname=str(path.relative_to(folder)), recursive=False)
+                    except OSError as err:
+                        raise SubmissionError(f"cannot read {str(path)!r} ({err.strerror}); make the submission's "
+                                              "files readable") from None
     return buf.getvalue()
 
 

@@ -90,6 +90,42 @@ def _plot(scenes: list[dict[str, Any]]) -> str:
     return f"{head}{axes}{''.join(pts)}</svg>"
 
 
+MAX_BODY_BYTES = MAX_ARCHIVE_BYTES + 2**20
+"""Largest upload request body: the archive plus the form's other fields and multipart framing."""
+_UPLOADS = ("/api/submissions", "/submit")
+
+
+class _UploadGuard:
+    """ASGI middleware that answers an upload before its body is read: 411 without a Content-Length, 413 above
+    :data:`MAX_BODY_BYTES`, and for the API (which takes a bearer header) 401 without a valid token, so a stranger
+    cannot make the server receive and spool hundreds of megabytes. (The HTML form carries its token in the body;
+    it is checked after reading, within the size cap.)"""
+
+    def __init__(self, app: Any, store: Store) -> None:
+        self.app, self.store = app, store
+
+    async def __call__(self, scope: dict[str, Any], receive: Any, send: Any) -> None:
+        if scope["type"] == "http" and scope["method"] == "POST" and scope["path"] in _UPLOADS:
+            headers = {k.lower(): v for k, v in scope["headers"]}
+            length = headers.get(b"content-length", b"")
+            refusal = None
+            if scope["path"] == "/api/submissions":
+                auth = headers.get(b"authorization", b"").decode("latin-1")
+                token = auth[7:].strip() if auth[:7].lower() == "bearer " else ""
+                if not token or self.store.submitter_for_token(token) is None:
+                    refusal = (401, "a valid bearer token is required (`scenebench leaderboard token add NAME`)")
+            if refusal is None and not length.isdigit():
+                refusal = (411, "an upload needs a Content-Length header")
+            elif refusal is None and int(length) > MAX_BODY_BYTES:
+                refusal = (413, f"the upload is {int(length)} bytes; the limit is {MAX_BODY_BYTES} bytes")
+            if refusal is not None:
+                response = JSONResponse({"detail": refusal[1]}, status_code=refusal[0],
+                                        headers={"Connection": "close"})  # fmt: skip
+                await response(scope, receive, send)
+                return
+        await self.app(scope, receive, send)
+
+
 def _isolation(name: str) -> str:
     """The sandbox cell: a trusted-code run is marked, since nothing stopped it from writing its own score."""
     if name == "trusted-code":
@@ -128,6 +164,7 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
             app.state.worker.stop()
 
     app = FastAPI(title="scenebench leaderboard", lifespan=lifespan)
+    app.add_middleware(_UploadGuard, store=store)
     app.state.store = store
     app.state.worker = None
 
@@ -186,7 +223,7 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
         return Response(to_json(store.leaderboard(protocol)), media_type="application/json")
 
     @app.get("/api/submissions/{sid}")
-    def api_submission(sid: int) -> Response:
+    def api_submission(sid: int) -> Response:  # out-of-range ids are a StorageError, hence 404
         try:
             return Response(to_json(store.submission(sid)), media_type="application/json")
         except StorageError as err:

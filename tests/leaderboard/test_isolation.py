@@ -225,7 +225,8 @@ def _operator_home(tmp: Path) -> Path:
 def test_an_ordinary_operator_without_isolation_is_refused_and_trusted_code_is_marked(public_tmp: Path) -> None:
     home = _operator_home(public_tmp)
     sub = folder(home / "good", "good", GOOD_AGENT)
-    os.chown(sub, OPERATOR_UID, OPERATOR_UID)
+    for path in [sub, *sub.rglob("*")]:
+        os.chown(path, OPERATOR_UID, OPERATOR_UID)
     db = home / "lb.sqlite"
     # no bubblewrap on PATH and not root: nothing can isolate the code
     env = {"PATH": "/nonexistent", "HOME": str(home), "SCENEBENCH_LEADERBOARD_SECRET": SECRET}

@@ -9,6 +9,7 @@ import concurrent.futures
 import os
 import shutil
 import socket
+import tarfile
 import threading
 import time
 
@@ -20,7 +21,7 @@ from leaderboard.sandbox import bwrap_works
 from leaderboard.storage import Store
 from leaderboard.web import create_app
 
-from .helpers import archive, hostile_agent, manifest, submission
+from .helpers import GOOD_AGENT, archive, hostile_agent, manifest, submission
 
 CHROMIUM = shutil.which("chromium")
 
@@ -154,3 +155,50 @@ def test_browser_upload_waits_for_done_and_sees_it_ranked(server, tmp_path):
             assert page.locator("#leaderboard tbody tr", has_text="browser-entry").count() == 1
         finally:
             browser.close()
+
+
+def _raw_request(server, head: str) -> str:
+    """Sends only a request head (no body) and returns the status line the server answers with."""
+    host, port = server["url"].removeprefix("http://").split(":")
+    with socket.create_connection((host, int(port)), timeout=10) as conn:
+        conn.sendall(head.encode())
+        return conn.recv(4096).decode(errors="replace").splitlines()[0]
+
+
+def test_an_upload_is_refused_before_its_body_is_sent(server):
+    # 300 MB announced, no byte of it sent: the answer comes from the headers alone
+    big = "Content-Type: multipart/form-data; boundary=x\r\nContent-Length: 314572800\r\n"
+    assert " 401 " in _raw_request(server, f"POST /api/submissions HTTP/1.1\r\nHost: x\r\n{big}\r\n")
+    authed = f"Authorization: Bearer {server['token']}\r\n"
+    assert " 413 " in _raw_request(server, f"POST /api/submissions HTTP/1.1\r\nHost: x\r\n{authed}{big}\r\n")
+    assert " 413 " in _raw_request(server, f"POST /submit HTTP/1.1\r\nHost: x\r\n{big}\r\n")
+    chunked = "Transfer-Encoding: chunked\r\n"
+    assert " 411 " in _raw_request(server, f"POST /api/submissions HTTP/1.1\r\nHost: x\r\n{authed}{chunked}\r\n")
+
+
+def test_bad_ids_and_archives_are_4xx_never_500(server):
+    for sid in ("99999999999999999999", "0", "-3"):
+        assert httpx.get(f"{server['url']}/api/submissions/{sid}", timeout=10).status_code in (404, 422)
+        assert httpx.get(f"{server['url']}/submissions/{sid}", timeout=10).status_code in (404, 422)
+    file_then_child = archive({"submission.toml": manifest("a"), "agent.py": "", "a": "x", "a/b": "y"})
+    dir_then_file = archive({"submission.toml": manifest("b"), "agent.py": ""},
+                            extra=[_dir("c"), _file("c", 3)])  # fmt: skip
+    long_name = archive({"submission.toml": manifest("c"), "agent.py": "", "n" * 300: "x"})
+    huge_author = archive({"submission.toml": manifest("d").replace("Test Author", "A" * (8 * 2**20)),
+                           "agent.py": GOOD_AGENT})  # fmt: skip
+    for data, words in ((file_then_child, "cannot be unpacked"), (dir_then_file, "cannot be unpacked"),
+                        (long_name, "longer than"), (huge_author, "authors")):  # fmt: skip
+        r = _post(server, data, server["token"])
+        assert r.status_code == 400 and words in r.json()["detail"], r.text
+
+
+def _dir(name: str) -> tarfile.TarInfo:
+    info = tarfile.TarInfo(name)
+    info.type = tarfile.DIRTYPE
+    return info
+
+
+def _file(name: str, size: int) -> tarfile.TarInfo:
+    info = tarfile.TarInfo(name)
+    info.size = size
+    return info
