@@ -16,7 +16,11 @@ __all__ = ["register"]
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    kwargs = json.loads(args.policy_kwargs) if args.policy_kwargs else {}
+    try:
+        kwargs = json.loads(args.policy_kwargs) if args.policy_kwargs else {}
+    except json.JSONDecodeError as err:
+        raise BenchmarkError(f"--policy-kwargs {args.policy_kwargs[:80]!r} is not JSON ({err.msg}); give an object "
+                             'such as \'{"gain": 2.0}\'') from None  # fmt: skip
     cfg = RunConfig(
         suite=args.suite,
         policy=args.policy,

@@ -29,6 +29,7 @@ from tqdm import tqdm
 
 from benchmark.env import package_version
 from benchmark.errors import BenchmarkError
+from benchmark.policies import resolve_policy
 from benchmark.results import append_row, read_journal, write_tables
 from benchmark.worker import (
     CLEARANCE_CAP_M,
@@ -265,6 +266,20 @@ def _ray_lane(tasks: list[EpisodeTask], slots: int) -> list[dict[str, Any]]:
     return list(run_lane(tasks, slots))
 
 
+def _check_inputs(cfg: RunConfig) -> None:
+    """What must hold before anything is written: finite positive limits, a seed numpy accepts, keyword arguments
+    as a mapping, a policy that resolves (a typo is one error, not a run of ``error`` rows)."""
+    for flag, value in (("--time-limit", cfg.time_limit_s), ("--step-timeout", cfg.step_timeout_s)):
+        if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+            raise RunError(f"{flag} {value!r} must be a positive number of seconds")
+    if not (isinstance(cfg.seed, int) and cfg.seed >= 0):
+        raise RunError(f"--seed {cfg.seed!r} must be a non-negative integer")
+    if not isinstance(cfg.policy_kwargs, Mapping):
+        kind = type(cfg.policy_kwargs).__name__
+        raise RunError(f"--policy-kwargs must be a JSON object ({{\"key\": value}}), got a {kind}")
+    resolve_policy(cfg.policy)
+
+
 def run(cfg: RunConfig, progress: bool = True) -> Path:
     """Runs (or resumes) a suite with a policy; returns the run folder.
 
@@ -277,6 +292,7 @@ def run(cfg: RunConfig, progress: bool = True) -> Path:
         raise RunError(f"--slots {cfg.slots} must be >= 1 (1 runs one episode at a time per worker)")
     if cfg.backend not in ("local", "ray"):
         raise RunError(f"--backend {cfg.backend!r} is unknown; use local or ray")
+    _check_inputs(cfg)
     suite, tasks = plan(cfg)
     try:
         cfg.out.mkdir(parents=True, exist_ok=True)

@@ -189,8 +189,11 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 # -- similarity (lives here because it reads maps with scenegen's loaders; the numerics are metrics') ----------
 def _cmd_similarity_global(args: argparse.Namespace) -> int:
+    from metrics.errors import MetricsError
     from metrics.similarity import ss_global
 
+    if args.angle_step < 1 or 360 % args.angle_step:
+        raise MetricsError(f"--angle-step {args.angle_step} must divide 360 (1, 2, 5, 10, ...)")
     train, test = load_grid(args.train), load_grid(args.test)
     start = time.perf_counter()
     result = ss_global(

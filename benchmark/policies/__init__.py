@@ -28,6 +28,7 @@ __all__ = [
     "policy_ids",
     "register_policy",
     "register_policy_prefix",
+    "resolve_policy",
 ]
 
 
@@ -94,13 +95,19 @@ def _from_file(path: Path, attr: str) -> Callable[..., Any]:
         raise PolicyLoadError(f"policy file {str(path)!r} defines no factory {attr!r}") from None
 
 
-def load_policy(spec: str, **kwargs: Any) -> Policy:
-    """The policy named by ``spec`` (see the module docstring), built with ``kwargs``.
+def resolve_policy(spec: str) -> None:
+    """Checks that ``spec`` names a loadable factory (a registered id or prefix, an importable ``module:factory``,
+    an existing ``.py`` file defining it) without building the policy, so a run can refuse a typo before any episode.
 
     Raises:
-        PolicyLoadError: unknown id (the nearest is suggested), unimportable module or file, a factory that
-            raises, or a result without ``observation`` and ``act``.
+        PolicyLoadError: as :func:`load_policy` would for the same spec.
     """
+    _factory(spec)
+
+
+def _factory(spec: str) -> tuple[Callable[..., Any], tuple[Any, ...]]:
+    if not isinstance(spec, str) or not spec:
+        raise PolicyLoadError(f"policy {spec!r} must be a non-empty string (an id, module:factory or file.py)")
     if spec in _REGISTRY:
         factory, args = _resolve(_REGISTRY[spec], f"policy {spec!r}"), ()
     elif ":" in spec and spec.split(":", 1)[0] in _PREFIXES:
@@ -121,6 +128,17 @@ def load_policy(spec: str, **kwargs: Any) -> Policy:
             raise PolicyLoadError(
                 f"unknown policy {spec!r}{hint} (ids: {', '.join(policy_ids())}; or module:factory, or path/to/file.py)"
             )
+    return factory, args
+
+
+def load_policy(spec: str, **kwargs: Any) -> Policy:
+    """The policy named by ``spec`` (see the module docstring), built with ``kwargs``.
+
+    Raises:
+        PolicyLoadError: unknown id (the nearest is suggested), unimportable module or file, a factory that
+            raises, or a result without ``observation`` and ``act``.
+    """
+    factory, args = _factory(spec)
     try:
         policy = factory(*args, **kwargs)
     except BenchmarkError:
