@@ -6,9 +6,11 @@ call, never touching PyBullet's implicit global connection, so many worlds can l
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import math
 import os
+import stat
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -44,12 +46,26 @@ class StepResult:
 
 
 def _robot_file(preset: RobotPreset) -> Path:
-    """The preset's URDF in a per-user cache folder, written once (atomically) and reused by every world."""
+    """The preset's URDF in a per-user cache folder, reused by every world only while its bytes are the preset's.
+
+    The file is checked, not trusted: another process could have planted one under the same name (a 3 m collision
+    radius would make every episode a collision). A cache folder that is not this user's own, or that others may
+    write to, is not used at all; the file then goes to a fresh private folder.
+    """
     text = robot_urdf(preset)
+    name = f"robot-{preset.name}-{hashlib.sha256(text.encode()).hexdigest()[:12]}.urdf"
     folder = Path(tempfile.gettempdir()) / f"scenebench-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
-    path = folder / f"robot-{preset.name}-{hashlib.sha256(text.encode()).hexdigest()[:12]}.urdf"
-    if not path.exists():
-        folder.mkdir(parents=True, exist_ok=True)
+    with contextlib.suppress(FileExistsError):
+        folder.mkdir(mode=0o700)
+    info = folder.lstat()
+    if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.getuid() or info.st_mode & 0o022:
+        folder = Path(tempfile.mkdtemp(prefix="scenebench-robot-"))
+    path = folder / name
+    try:
+        current = path.read_text() if path.is_file() and not path.is_symlink() else None
+    except OSError:
+        current = None
+    if current != text:
         partial = path.with_suffix(f".{os.getpid()}.tmp")
         partial.write_text(text)
         partial.replace(path)

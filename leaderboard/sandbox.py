@@ -52,7 +52,7 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from benchmark.lidar import LidarConfig
-from benchmark.policies.base import ObservationSpec
+from benchmark.policies.base import EpisodeInfo, ObservationSpec
 from benchmark.policies.process import PolicyFailure, PolicyProcess
 from leaderboard.launcher import ENV_KEEP as _ENV_KEEP
 
@@ -519,14 +519,17 @@ class SandboxedPolicy(PolicyProcess):
         hide: Files the child must not see (database, secret file), covered in its mount namespace.
         trusted_code: Run the policy even where no isolation is available (:func:`isolation`); only for code the
             operator trusts.
+        hide_episodes: Tell the policy nothing of which episode it runs (a hidden protocol's secret selection):
+            ``reset`` gets the suite and the robot's limits, with scene ``""``, episode ``-1`` and seed ``0``.
 
     Raises:
         SandboxUnavailable: no isolation here and ``trusted_code`` is False.
     """
 
     def __init__(self, spec: str, workdir: Path, limits: SandboxLimits | None = None, step_timeout: float = 1.0,
-                 start_timeout: float = 60.0, hide: tuple[str, ...] = (),
-                 trusted_code: bool = False) -> None:  # fmt: skip
+                 start_timeout: float = 60.0, hide: tuple[str, ...] = (), trusted_code: bool = False,
+                 hide_episodes: bool = False) -> None:  # fmt: skip
+        self.hide_episodes = hide_episodes
         self.workdir = Path(workdir)
         self.hide = tuple(hide)
         self.limits = limits or SandboxLimits()
@@ -547,6 +550,15 @@ class SandboxedPolicy(PolicyProcess):
             self._launch_dir = Path(tempfile.mkdtemp(prefix="scenebench-launch-"))
         config = _launcher_config(self.workdir, self.uid, self.hide)
         return _launcher_process(target, args, self._launch_dir, config)
+
+    def _episode(self, episode: EpisodeInfo) -> EpisodeInfo:
+        return dataclasses.replace(episode, scene="", episode=-1, seed=0) if self.hide_episodes else episode
+
+    def reset(self, episode: EpisodeInfo) -> None:
+        super().reset(self._episode(episode))
+
+    def reset_slot(self, slot: int, episode: EpisodeInfo) -> None:
+        super().reset_slot(slot, self._episode(episode))
 
     def close(self) -> None:
         super().close()

@@ -154,7 +154,8 @@ def evaluate_submission(
         tasks = protocol.tasks(suite, secret, manifest.policy, work / "run")
         try:
             policy = SandboxedPolicy(manifest.policy, folder, limits, protocol.step_timeout_s,
-                                     protocol.start_timeout_s, hide, trusted_code)  # fmt: skip
+                                     protocol.start_timeout_s, hide, trusted_code,
+                                     hide_episodes=protocol.needs_secret)  # fmt: skip
         except PolicyFailure as err:
             raise EvaluationFailed(str(err)) from None
         if policy.observation.name != manifest.observation:

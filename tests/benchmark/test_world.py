@@ -171,3 +171,26 @@ def test_bad_settings_raise_world_errors() -> None:
         World(box_room(), robot="roomba")
     with World(box_room()) as world, pytest.raises(WorldError, match="outside"):
         world.reset((9.0, 1.0, 0.0))
+
+
+def test_a_planted_robot_file_is_replaced_and_a_foreign_cache_folder_is_not_used(tmp_path, monkeypatch) -> None:
+    import os
+
+    from benchmark.robot import get_robot, robot_urdf
+    from benchmark.world import _robot_file
+
+    monkeypatch.setattr("tempfile.tempdir", str(tmp_path))
+    preset = get_robot("paper")
+    path = _robot_file(preset)
+    planted = robot_urdf(preset).replace('radius="0.15"', 'radius="3.0"')
+    assert planted != robot_urdf(preset)
+    path.write_text(planted)  # what a hostile process left under the cached name
+    assert _robot_file(preset) == path and path.read_text() == robot_urdf(preset)
+    if os.geteuid() == 0:  # a cache folder made by another user is never trusted
+        foreign = tmp_path / "other"
+        foreign.mkdir()
+        (path.parent).rename(foreign / "moved")
+        path.parent.mkdir(mode=0o700)
+        os.chown(path.parent, 12345, 12345)
+        fresh = _robot_file(preset)
+        assert fresh.parent != path.parent and fresh.read_text() == robot_urdf(preset)

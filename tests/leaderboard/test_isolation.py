@@ -333,3 +333,28 @@ def test_failure_reasons_are_redacted_bounded_and_printable() -> None:
     assert SECRET not in out and secret.hex() not in out and out.count("[redacted]") == 2
     assert "\x1b" not in out and "\x00" not in out and len(out) <= REASON_CHARS
     assert public_reason("plain", None) == "plain"
+
+
+SPY = GOOD_AGENT.replace("    def act(self, obs):\n", """    def reset(self, episode):
+        self.seen = repr(episode)
+
+    def act(self, obs):
+        raise RuntimeError("SAW " + self.seen)
+""")
+
+
+@pytest.mark.parametrize("hidden", [True, False])
+def test_a_hidden_protocol_tells_the_policy_nothing_of_its_episode(public_tmp: Path, hidden: bool) -> None:
+    from benchmark.policies.base import EpisodeInfo
+
+    work = folder(public_tmp / "spy", "spy", SPY)
+    policy = SandboxedPolicy("agent:make_policy", work, hide_episodes=hidden, trusted_code=True)
+    try:
+        policy.reset(EpisodeInfo("procedural-v0", "test-017", 4, 8_675_309_123))
+        with pytest.raises(Exception, match="SAW") as err:
+            policy.act({"goal": (1.0, 0.0)})
+    finally:
+        policy.close()
+    seen = str(err.value)
+    assert ("test-017" in seen, "8675309123" in seen, "episode=4" in seen) == (not hidden,) * 3
+    assert "procedural-v0" in seen  # the suite is public
