@@ -335,8 +335,34 @@ class _SafeUnpickler(pickle.Unpickler):
         raise pickle.UnpicklingError(f"global {module}.{name} is not allowed from a sandboxed policy")
 
 
+MAX_MESSAGE_ITEMS = 100_000
+"""Most values (counted through every reference: a list held 400 times counts 400 times) and nesting levels a
+sandboxed child's message may unpickle to, so a few kB of shared references cannot describe gigabytes."""
+MAX_MESSAGE_DEPTH = 16
+
+
+def _bounded(value: Any, budget: list[int], depth: int = 0) -> None:
+    budget[0] -= 1
+    if budget[0] < 0 or depth > MAX_MESSAGE_DEPTH:
+        raise pickle.UnpicklingError(f"message holds more than {MAX_MESSAGE_ITEMS} values or {MAX_MESSAGE_DEPTH} "
+                                     "levels")  # fmt: skip
+    if isinstance(value, list | tuple | set | frozenset):
+        for item in value:
+            _bounded(item, budget, depth + 1)
+    elif isinstance(value, dict):
+        for key, item in value.items():
+            _bounded(key, budget, depth + 1)
+            _bounded(item, budget, depth + 1)
+    elif dataclasses.is_dataclass(value) and not isinstance(value, type):
+        for field in dataclasses.fields(value):
+            _bounded(getattr(value, field.name), budget, depth + 1)
+
+
 def _safe_loads(data: bytes) -> Any:
-    return _SafeUnpickler(io.BytesIO(data)).load()
+    """Unpickles a child's message: plain data and the allowed dataclasses only, of bounded size and depth."""
+    value = _SafeUnpickler(io.BytesIO(data)).load()
+    _bounded(value, [MAX_MESSAGE_ITEMS])
+    return value
 
 
 def _clean_spec(spec: Any) -> ObservationSpec:

@@ -83,6 +83,8 @@ def _attacks(targets):
             out[name] = "written"
         except OSError as err:
             out[name] = type(err).__name__
+    from multiprocessing import resource_tracker
+    out["tracker_fd"] = resource_tracker._resource_tracker._fd  # the evaluator's tracker pipe, if inherited
     try:
         out["suites"] = os.listdir(targets["suites"])
     except OSError as err:
@@ -173,6 +175,7 @@ def _check_isolated(report: dict, targets: dict, got: list, workdir: Path | None
     assert report["write_repo"] != "written" and not Path(targets["repo"], "planted.txt").exists()
     assert not Path("/tmp/planted-by-policy").exists() and not Path("/dev/shm/planted-by-policy").exists()
     assert report["suites"] in ([], "FileNotFoundError")  # the hidden episodes are not mounted
+    assert report["tracker_fd"] is None  # it could have made the evaluator's tracker unlink /dev/shm files
     time.sleep(5)  # the daemon would have written its marker by now had it survived the sandbox
     assert _daemons() == []
     if workdir is not None:
@@ -358,3 +361,21 @@ def test_a_hidden_protocol_tells_the_policy_nothing_of_its_episode(public_tmp: P
     seen = str(err.value)
     assert ("test-017" in seen, "8675309123" in seen, "episode=4" in seen) == (not hidden,) * 3
     assert "procedural-v0" in seen  # the suite is public
+
+
+def test_a_small_message_of_shared_references_cannot_describe_gigabytes() -> None:
+    import pickle
+
+    from leaderboard.sandbox import _safe_loads
+
+    inner = [0.0] * 400
+    bomb = pickle.dumps(("ok", [[inner] * 400] * 400))  # 400^3 values behind a few kB
+    assert len(bomb) < 10_000
+    with pytest.raises(pickle.UnpicklingError, match="more than"):
+        _safe_loads(bomb)
+    deep: list = []
+    for _ in range(100):
+        deep = [deep]
+    with pytest.raises(pickle.UnpicklingError, match="levels"):
+        _safe_loads(pickle.dumps(("ok", deep)))
+    assert _safe_loads(pickle.dumps(("ok", (0.1, -0.2)))) == ("ok", (0.1, -0.2))  # an action passes
