@@ -28,22 +28,26 @@ def _angles(step: int) -> tuple[int, ...]:
     return tuple(range(step, 361, step))
 
 
+def _add_matching(p: argparse.ArgumentParser) -> None:
+    """The options that define how local maps are matched (shared by ``similarity run`` and ``ss-train``, whose
+    results must agree on them)."""
+    p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between local maps (default 0.25)")
+    p.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13 (default: 95th pct of visit counts)")
+    p.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
+    p.add_argument("--angle-step", type=int, default=1, help="rotation step of Eq. 14, degrees (default 1)")
+    p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
+    p.add_argument("--max-maps", type=int, default=None, help="at most this many maps per (policy, scene)")
+    p.add_argument("--device", default="cpu", help="torch device of the matcher (cpu, cuda)")
+
+
+def _matching(args: argparse.Namespace) -> dict:
+    return {"spacing": args.spacing, "n_max": args.n_max, "style": args.style, "angles": _angles(args.angle_step),
+            "coarse": CoarseSearch() if args.coarse else None, "max_maps": args.max_maps, "device": args.device}
+
+
 def _cmd_similarity_run(args: argparse.Namespace) -> int:
-    table = similarity_for_run(
-        args.run_dir,
-        args.train_scene,
-        args.agent,
-        args.spacing,
-        train_run=args.train_run,
-        n_max=args.n_max,
-        style=args.style,
-        degenerate=args.degenerate,
-        angles=_angles(args.angle_step),
-        coarse=CoarseSearch() if args.coarse else None,
-        max_maps=args.max_maps,
-        seed=args.seed,
-        device=args.device,
-    )
+    table = similarity_for_run(args.run_dir, args.train_scene, args.agent, train_run=args.train_run,
+                               degenerate=args.degenerate, seed=args.seed, **_matching(args))  # fmt: skip
     cols = ["policy", "scene", "ss_local", "ss_local_opencv", "constant_share", "ss_test", "ss_train", "ss_global",
             "l1", "l2", "n_maps"]  # fmt: skip
     print(table[cols].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
@@ -61,35 +65,17 @@ def register_similarity_run(similarity_subparsers: argparse._SubParsersAction) -
                    help="agent folder: visits.npy (Eq. 13 weights) and its ss_train.json; default unweighted")
     p.add_argument("--train-run", default=None,
                    help="run folder with the policies' episodes in the training scene (SS_train, Eq. 15)")
-    p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between local maps (default 0.25)")
-    p.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13 (default: 95th pct of visit counts)")
-    p.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
+    _add_matching(p)
     p.add_argument("--degenerate", choices=DEGENERATE_RULES, default=DEGENERATE_DEFAULT,
                    help="constant (e.g. empty) local maps: skip them (default) or score them 1 (OpenCV's rule)")
-    p.add_argument("--angle-step", type=int, default=1, help="rotation step of Eq. 14, degrees (default 1)")
-    p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
-    p.add_argument("--max-maps", type=int, default=None, help="at most this many maps per (policy, scene)")
     p.add_argument("--seed", type=int, default=0, help="seed of the --max-maps draw")
-    p.add_argument("--device", default="cpu", help="torch device of the matcher (cpu, cuda)")
     p.set_defaults(func=_cmd_similarity_run)
     return p
 
 
 def _cmd_ss_train(args: argparse.Namespace) -> int:
-    record = agent_ss_train(
-        args.agent_dir,
-        episodes=args.episodes,
-        seed=args.seed,
-        spacing=args.spacing,
-        n_max=args.n_max,
-        style=args.style,
-        angles=_angles(args.angle_step),
-        coarse=CoarseSearch() if args.coarse else None,
-        max_maps=args.max_maps,
-        workers=args.workers,
-        work_dir=args.work_dir,
-        device=args.device,
-    )
+    record = agent_ss_train(args.agent_dir, episodes=args.episodes, seed=args.seed, workers=args.workers,
+                            work_dir=args.work_dir, **_matching(args))  # fmt: skip
     score = record["score"]
     print(f"SS_train {score['skip']:.4f} (constant maps skipped), {score['opencv']:.4f} (OpenCV's rule) from "
           f"{record['n_maps']} local maps ({record['n_constant']} constant) of {record['episodes']} episodes; "
@@ -108,16 +94,10 @@ def register_ss_train(similarity_subparsers: argparse._SubParsersAction) -> argp
                    help=f"validation episodes in the training scene (default {SS_TRAIN_EPISODES})")
     p.add_argument("--seed", type=int, default=SS_TRAIN_SEED,
                    help=f"seed of those episodes, never the suite's (default {SS_TRAIN_SEED})")
-    p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between local maps (default 0.25)")
-    p.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13 (default: 95th pct of visit counts)")
-    p.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
-    p.add_argument("--angle-step", type=int, default=1, help="rotation step of Eq. 14, degrees (default 1)")
-    p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
-    p.add_argument("--max-maps", type=int, default=None, help="at most this many maps (default all)")
+    _add_matching(p)
     p.add_argument("--workers", type=int, default=1, help="runner workers (default 1)")
     p.add_argument("--work-dir", default=None,
                    help="folder for the validation run (resumable; default a temporary one, removed afterwards)")
-    p.add_argument("--device", default="cpu", help="torch device of the matcher (cpu, cuda)")
     p.set_defaults(func=_cmd_ss_train)
     return p
 
