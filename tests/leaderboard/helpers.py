@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import io
+import socket
 import tarfile
+import time
 from pathlib import Path
+
+import httpx
 
 GOOD_AGENT = """
 from benchmark.policies.base import ObservationSpec
@@ -69,3 +73,19 @@ def folder(path: Path, name: str, agent: str = GOOD_AGENT) -> Path:
     (path / "submission.toml").write_text(manifest(name))
     (path / "agent.py").write_text(agent)
     return path
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_until_up(url: str, tries: int = 200) -> None:
+    """Polls the leaderboard API until the server answers (0.1 s apart)."""
+    for _ in range(tries):
+        try:
+            httpx.get(url + "/api/leaderboard", timeout=1)
+            return
+        except httpx.HTTPError:
+            time.sleep(0.1)

@@ -18,13 +18,14 @@ import threading
 import time
 from pathlib import Path
 
+import httpx
 import pytest
 from fastapi.testclient import TestClient
 
 from leaderboard.sandbox import SandboxedPolicy, SandboxLimits, bwrap_works, expose_interpreter
 from leaderboard.storage import Store
 from leaderboard.web import create_app
-from tests.leaderboard.helpers import GOOD_AGENT, folder
+from tests.leaderboard.helpers import GOOD_AGENT, folder, free_port, submission, wait_until_up
 
 SECRET = "s3cret-operator-key-for-the-test-split"
 OPERATOR_UID = 150_777
@@ -275,12 +276,6 @@ READ_SECRET = GOOD_AGENT.replace(
 )
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @needs_root
 def test_serve_secret_file_stays_hidden_from_every_submission_and_never_reaches_the_page(public_tmp: Path) -> None:
     # The root sandbox (no bubblewrap on PATH), where a world-readable secret file was readable unless hidden.
@@ -289,24 +284,15 @@ def test_serve_secret_file_stays_hidden_from_every_submission_and_never_reaches_
     secret_file.chmod(0o644)
     db = public_tmp / "lb.sqlite"
     token = Store(db).add_token("tester")
-    port = _free_port()
+    port = free_port()
     script = Path(sys.executable).with_name("scenebench")
     env = {"PATH": "/nonexistent", "HOME": str(public_tmp)}
     server = subprocess.Popen([str(script), "leaderboard", "serve", "--db", str(db), "--port", str(port),
                                "--secret-file", str(secret_file), "--protocol", "leaderboard-smoke"], env=env,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
     try:
-        import httpx
-
-        from tests.leaderboard.helpers import submission
-
         url = f"http://127.0.0.1:{port}"
-        for _ in range(200):
-            try:
-                httpx.get(url + "/api/leaderboard", timeout=1)
-                break
-            except httpx.HTTPError:
-                time.sleep(0.1)
+        wait_until_up(url)
         agent = READ_SECRET.format(path=str(secret_file))
         ids = []
         for i in range(2):  # the second one runs in the same long-lived evaluator as the first

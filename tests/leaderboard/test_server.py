@@ -21,15 +21,9 @@ from leaderboard.sandbox import bwrap_works
 from leaderboard.storage import Store
 from leaderboard.web import create_app
 
-from .helpers import GOOD_AGENT, archive, hostile_agent, manifest, submission
+from .helpers import GOOD_AGENT, archive, free_port, hostile_agent, manifest, submission, wait_until_up
 
 CHROMIUM = shutil.which("chromium")
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.fixture(scope="module")
@@ -37,17 +31,12 @@ def server(tmp_path_factory):
     db = tmp_path_factory.mktemp("lb") / "leaderboard.sqlite"
     token = Store(db).add_token("tester")
     app = create_app(db, default_protocol="leaderboard-smoke", poll_s=0.5)
-    port = _free_port()
+    port = free_port()
     srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
     thread = threading.Thread(target=srv.run, daemon=True)
     thread.start()
     url = f"http://127.0.0.1:{port}"
-    for _ in range(100):
-        try:
-            httpx.get(url + "/api/leaderboard", timeout=1)
-            break
-        except httpx.HTTPError:
-            time.sleep(0.1)
+    wait_until_up(url)
     yield {"url": url, "token": token, "db": str(db)}
     srv.should_exit = True
     thread.join(10)
