@@ -67,6 +67,9 @@ def bwrap_command(config: dict[str, Any], python: str, child_args: list[str]) ->
             cmd += ["--symlink", os.readlink(top), top]
         elif os.path.isdir(top):
             cmd += ["--ro-bind", top, top]
+    # Later mounts cover earlier ones: the private temporary folders first, then the code (a checkout or virtual
+    # environment may live under /tmp), then what must stay hidden inside the code, then the submission's folder.
+    cmd += ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp", "--tmpfs", "/var/tmp", "--tmpfs", "/dev/shm"]
     for path in _existing(list(config["code"])):
         cmd += ["--ro-bind", path, path]
     for path in _existing(list(config.get("hide_dirs", ()))):
@@ -75,8 +78,7 @@ def bwrap_command(config: dict[str, Any], python: str, child_args: list[str]) ->
         if os.path.isfile(path):
             cmd += ["--ro-bind", "/dev/null", path]
     workdir = str(config["workdir"])
-    cmd += ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp", "--tmpfs", "/var/tmp", "--tmpfs", "/dev/shm",
-            "--bind", workdir, workdir, "--chdir", workdir, "--", python, *child_args]  # fmt: skip
+    cmd += ["--bind", workdir, workdir, "--chdir", workdir, "--", python, *child_args]
     return cmd
 
 

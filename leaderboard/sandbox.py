@@ -484,8 +484,14 @@ def _launcher_config(workdir: Path, uid: int | None, hide: tuple[str, ...]) -> d
 
     root = Path(benchmark.__file__).resolve().parents[1]  # the source tree of an editable install, or site-packages
     code = [sys.base_prefix, sys.prefix, str(root), *(p for p in sys.path if p and os.path.isdir(p))]
-    return {"workdir": str(workdir), "uid": uid, "hide": list(hide), "hide_dirs": [str(DATA_DIR)],
-            "code": [p for p in dict.fromkeys(code) if not Path(p).resolve().is_relative_to(workdir.resolve())]}
+    work = workdir.resolve()
+    # Never a folder that holds others' files: the temporary folders or a home (a `python -m` started there puts
+    # it on sys.path), nor one that holds this or other submissions' folders.
+    shared = {Path(p) for p in ("/", "/tmp", "/var/tmp", "/dev/shm", "/home", "/root")} | {Path.home()}
+    keep = [p for p in dict.fromkeys(code)
+            if Path(p).resolve() not in shared and not work.is_relative_to(Path(p).resolve())
+            and not Path(p).resolve().is_relative_to(work)]  # fmt: skip
+    return {"workdir": str(workdir), "uid": uid, "hide": list(hide), "hide_dirs": [str(DATA_DIR)], "code": keep}
 
 
 def _shared_uid_limits(limits: SandboxLimits, uid: int | None) -> SandboxLimits:
