@@ -52,7 +52,12 @@ def load_run_table(run_dir: str | Path) -> pd.DataFrame:
     if not (path / "episodes.jsonl").exists() and not (path / "episodes.parquet").exists():
         raise BenchmarkError(f"{str(path)!r} holds no episodes; give a folder written by `scenebench run`")
     rows = read_journal(path)
-    return to_frame(rows) if rows else pd.read_parquet(path / "episodes.parquet")
+    if rows:
+        return to_frame(rows)
+    if not (path / "episodes.parquet").exists():
+        raise BenchmarkError(f"{str(path)!r} holds no readable episode (episodes.jsonl has no valid row, there is no "
+                             "episodes.parquet); rerun `scenebench run` into a fresh --out")  # fmt: skip
+    return pd.read_parquet(path / "episodes.parquet")
 
 
 def _cmd_summary(args: argparse.Namespace) -> int:

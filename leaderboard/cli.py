@@ -13,6 +13,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from leaderboard.errors import LeaderboardError
 from leaderboard.protocol import PROTOCOLS, SECRET_FILE_ENV, load_secret
 from leaderboard.sandbox import isolation
 from leaderboard.storage import Store, default_db_path, to_json
@@ -96,7 +97,10 @@ def _cmd_export(args: argparse.Namespace) -> int:
     store = _store(args)
     text = store.export_json() if args.format == "json" else store.export_csv(args.table)
     if args.out:
-        Path(args.out).write_text(text)
+        try:
+            Path(args.out).write_text(text)
+        except OSError as err:
+            raise LeaderboardError(f"cannot write --out {args.out!r} ({err.strerror}); give a writable path") from None
     else:
         sys.stdout.write(text)
     return 0

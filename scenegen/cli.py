@@ -39,6 +39,7 @@ def generate_scenes(
     if count < 1:
         raise ConfigError(f"--count {count} must be >= 1")
     fam = get_family(family)
+    created = not out.exists()
     try:  # fail on an unwritable --out before the progress bar starts
         out.mkdir(parents=True, exist_ok=True)
     except OSError as err:
@@ -46,11 +47,16 @@ def generate_scenes(
             f"cannot create output folder {str(out)!r} ({err.strerror}); choose a writable --out"
         ) from None
     folders = []
-    for s in tqdm(
-        range(seed, seed + count), desc=f"generating {fam.id}", unit="scene", disable=not progress or count < 2
-    ):
-        scene = generate_scene(fam.id, overrides, seed=s)
-        folders.append(export_scene(scene, out / scene.id))
+    try:
+        for s in tqdm(
+            range(seed, seed + count), desc=f"generating {fam.id}", unit="scene", disable=not progress or count < 2
+        ):
+            scene = generate_scene(fam.id, overrides, seed=s)
+            folders.append(export_scene(scene, out / scene.id))
+    except ScenegenError:
+        if created and not any(out.iterdir()):  # a refused first scene leaves no empty --out behind
+            out.rmdir()
+        raise
     return folders
 
 

@@ -264,9 +264,10 @@ def load_curriculum(path: str | os.PathLike[str]) -> dict[str, Any]:
         raise ScenegenError(
             f"cannot read curriculum {str(path)!r} ({err}); build one with `scenebench curriculum`"
         ) from None
-    if (data.get("format"), data.get("version")) != CURRICULUM_FORMAT:
+    if not isinstance(data, dict) or (data.get("format"), data.get("version")) != CURRICULUM_FORMAT:
         raise ScenegenError(f"{path} is not a {CURRICULUM_FORMAT[0]} v{CURRICULUM_FORMAT[1]} file")
-    if not data.get("stages") or not all(s.get("scenes") for s in data["stages"]):
+    stages = data.get("stages")
+    if not isinstance(stages, list) or not stages or not all(isinstance(s, dict) and s.get("scenes") for s in stages):
         raise ScenegenError(f"{path} has an empty stage; every stage needs at least one scene")
     return data
 

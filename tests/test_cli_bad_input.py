@@ -24,6 +24,12 @@ CASES = {
     "unknown policy": ([*RUN, "nope"], "'nope'"),
     "missing policy file": ([*RUN, "missing_policy.py"], "missing_policy.py"),
     "huge id": (["leaderboard", "show", "99999999999999999999"], "99999999999999999999"),
+    "huge scene": (["generate", "--family", "open", "--set", "width_m=1e12", "--count", "1", "--seed", "0"],
+                   "width_m"),
+    "garbage journal": (["summary", "{garbage_run}"], "no readable episode"),
+    "unwritable export": (["leaderboard", "export", "--out", "/proc/nope/x.csv"], "/proc/nope/x.csv"),
+    "curriculum a list": (["train", "dqn", "--suite", "paper12-v0", "--scene", "a", "--steps", "10", "--curriculum",
+                           "{list_curriculum}"], "curriculum"),
 }
 
 
@@ -32,7 +38,12 @@ def test_bad_input_is_one_line_exit_2_and_leaves_nothing(case: str, tmp_path: Pa
     monkeypatch.chdir(Path(__file__).resolve().parents[1])
     args, named = CASES[case]
     out = tmp_path / "out"
-    if args[0] == "run":
+    (tmp_path / "garbage").mkdir()
+    (tmp_path / "garbage" / "episodes.jsonl").write_text("{not json\n")
+    (tmp_path / "list.json").write_text("[]")
+    places = {"{garbage_run}": str(tmp_path / "garbage"), "{list_curriculum}": str(tmp_path / "list.json")}
+    args = [places.get(a, a) for a in args]
+    if args[0] in ("run", "generate", "train"):
         args = [*args, "--out", str(out)]
     if args[0] == "leaderboard":
         args = [*args, "--db", str(tmp_path / "lb.sqlite")]

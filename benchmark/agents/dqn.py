@@ -38,6 +38,7 @@ from benchmark.agents.networks import DQNNetwork, batch_to_tensors, init_paramet
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import NavEnv, RewardConfig
+from scenegen.curriculum import load_curriculum
 
 __all__ = ["train_dqn"]
 
@@ -51,6 +52,8 @@ def linear_schedule(start: float, end: float, duration: float, t: int) -> float:
 def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress: bool = True) -> Path:
     """Trains a DQN agent into the folder ``out`` and returns it (layout: :mod:`benchmark.agents`)."""
     out = Path(out)
+    if config.curriculum:  # a bad curriculum is refused before the agent folder exists (it would block the rerun)
+        load_curriculum(config.curriculum)
     resuming = prepare_folder(out, config, resume)
     torch.set_num_threads(config.torch_threads)
     device = torch.device(config.device)

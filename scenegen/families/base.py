@@ -39,8 +39,9 @@ class FamilyConfig:
     max_tries: int = 100
 
     def __post_init__(self) -> None:
-        check_range(self, "width_m", low=1.0)
-        check_range(self, "height_m", low=1.0)
+        # 200 m at 0.05 m/px is a 4000 x 4000 grid; beyond, a typo (width_m=1e12) would allocate petabytes
+        check_range(self, "width_m", low=1.0, high=MAX_SIDE_M)
+        check_range(self, "height_m", low=1.0, high=MAX_SIDE_M)
         check_range(self, "wall_thickness", low=0.01, high=1.0)
         check_range(self, "height", low=0.05)
         check_range(self, "robot_radius", low=0.01, high=1.0)
@@ -61,6 +62,10 @@ class FamilyConfig:
     def min_passage(self) -> float:
         """Narrowest gap the robot passes on the inflated grid: its diameter plus a 0.1 m margin, m."""
         return 2 * self.robot_radius + 0.1
+
+
+MAX_SIDE_M = 200.0
+"""Largest scene side, m."""
 
 
 def check_range(cfg: object, name: str, low: float | None = None, high: float | None = None) -> None:
