@@ -40,7 +40,7 @@ from scenegen.suites import Suite
 LANE_SLOTS = 8
 """Episodes evaluated at once against one sandboxed policy process (:func:`benchmark.worker.run_lane`)."""
 
-__all__ = ["REASON_CHARS", "evaluate_submission", "public_reason", "scene_similarities"]
+__all__ = ["REASON_CHARS", "evaluate_submission", "public_reason", "scene_similarities", "work_prefix"]
 
 _PROBES: dict[Any, dict[str, Any]] = {}
 _SECRET_FILES: set[str] = set()
@@ -81,6 +81,12 @@ def public_reason(text: str, secret: bytes | None) -> str:
     text = "".join(c if c.isprintable() or c in "\n\t" else "?" for c in text)
     tail = " ... (truncated)"
     return text if len(text) <= REASON_CHARS else text[: REASON_CHARS - len(tail)] + tail
+
+
+def work_prefix(submission_id: int) -> str:
+    """Name prefix of a submission's evaluation folder in the temporary folder (its unpacked code, its run), so
+    whoever outlives a killed evaluator can remove what it left (:meth:`leaderboard.worker.Evaluator.evaluate`)."""
+    return f"scenebench-eval-{int(submission_id)}-"
 
 
 def _scene_rows(rows: list[dict[str, Any]], tiers: dict[str, str], ss: dict[str, float]) -> list[dict[str, Any]]:
@@ -139,7 +145,7 @@ def evaluate_submission(
     hide = (*store.private_files, *sorted(_SECRET_FILES))
     for name in (SECRET_ENV, SECRET_FILE_ENV):
         os.environ.pop(name, None)  # the sandboxed child inherits this process's environment
-    work = Path(tempfile.mkdtemp(prefix="scenebench-eval-"))
+    work = Path(tempfile.mkdtemp(prefix=work_prefix(submission_id)))
     work.chmod(0o711)  # the sandbox uid may enter (not list) it to reach its own folder
     try:
         archive, _, protocol_name = store.archive(submission_id)

@@ -12,8 +12,11 @@ code. Submissions left ``running`` by a server that was killed are queued again 
 from __future__ import annotations
 
 import multiprocessing
+import shutil
+import tempfile
 import threading
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 from leaderboard.protocol import get_protocol
@@ -40,6 +43,14 @@ def _evaluator(conn: Any, db_path: str, secret: bytes | None, limits: SandboxLim
             return
         result = evaluate_submission(store, sid, secret, limits, trusted_code=trusted_code)
         conn.send("failed" if "failed" in result else "done")
+
+
+def _remove_leftovers(submission_id: int) -> None:
+    """Removes the evaluation folder a killed or dead evaluator left behind (its ``finally`` never ran)."""
+    from leaderboard.scoring import work_prefix
+
+    for folder in Path(tempfile.gettempdir()).glob(work_prefix(submission_id) + "*"):
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 class Evaluator:
@@ -95,9 +106,11 @@ class Evaluator:
         except (EOFError, OSError):
             answered = False
         if not answered:
+            self._proc.join(1)  # reap a dead evaluator first, or it still counts as alive (and "exceeded" its time)
             alive = self._proc.is_alive()
             code = self._proc.exitcode
             self.close()
+            _remove_leftovers(submission_id)
             if self.store.submission(submission_id)["status"] == "running":
                 why = f"exceeded {wall:.0f} s of wall-clock time (killed)" if alive else f"died (exit code {code})"
                 self.store.fail(submission_id, f"the evaluator process {why}")

@@ -365,3 +365,37 @@ def test_a_small_message_of_shared_references_cannot_describe_gigabytes() -> Non
     with pytest.raises(pickle.UnpicklingError, match="levels"):
         _safe_loads(pickle.dumps(("ok", deep)))
     assert _safe_loads(pickle.dumps(("ok", (0.1, -0.2)))) == ("ok", (0.1, -0.2))  # an action passes
+
+
+def test_a_killed_evaluator_leaves_no_submission_code_behind(public_tmp: Path) -> None:
+    from leaderboard.cli import submit
+    from leaderboard.scoring import work_prefix
+    from leaderboard.worker import Evaluator
+
+    slow = GOOD_AGENT.replace("    def act(self, obs):\n", "    def act(self, obs):\n        import time\n"
+                              "        time.sleep(0.5)\n")  # fmt: skip
+    db = public_tmp / "lb.sqlite"
+    sid = submit(db, folder(public_tmp / "slow", "slow", slow), "leaderboard-smoke", evaluate=False,
+                 trusted_code=True)["id"]  # fmt: skip
+    store = Store(db)
+    assert store.claim_next() == sid
+    evaluator = Evaluator(store, trusted_code=True)
+    leftovers = lambda: list(Path(tempfile.gettempdir()).glob(work_prefix(sid) + "*"))  # noqa: E731
+
+    def kill_when_unpacked() -> None:  # what the OOM killer or an operator's kill -9 does mid-evaluation
+        for _ in range(600):
+            if leftovers() and evaluator._proc is not None:
+                time.sleep(1.0)
+                os.kill(evaluator._proc.pid, 9)
+                return
+            time.sleep(0.1)
+
+    killer = threading.Thread(target=kill_when_unpacked)
+    killer.start()
+    try:
+        status = evaluator.evaluate(sid)
+    finally:
+        killer.join()
+        evaluator.close()
+    assert status == "failed" and "died" in store.submission(sid)["reason"]
+    assert leftovers() == []
