@@ -284,9 +284,22 @@ def _sandbox_main(conn: Any, spec: str, kwargs: Mapping[str, Any], workdir: str,
     """Child process: enter the sandbox, then serve the policy like PolicyProcess's child does."""
     from benchmark.policies import process
 
+    _drop_tracker()
     _preload_codecs()
     enter_sandbox(Path(workdir), limits, uid, hide, isolation)
     process._serve(conn, spec, kwargs)
+
+
+def _drop_tracker() -> None:
+    """Closes the resource tracker's pipe that ``spawn`` hands every child (the launcher already did under
+    bubblewrap): through it, the child could make the evaluator's tracker unlink shared-memory files."""
+    from multiprocessing import resource_tracker
+
+    fd = resource_tracker._resource_tracker._fd
+    if fd is not None:
+        with contextlib.suppress(OSError):
+            os.close(fd)
+        resource_tracker._resource_tracker._fd = None
 
 
 def _preload_codecs() -> None:

@@ -399,3 +399,20 @@ def test_a_killed_evaluator_leaves_no_submission_code_behind(public_tmp: Path) -
         evaluator.close()
     assert status == "failed" and "died" in store.submission(sid)["reason"]
     assert leftovers() == []
+
+
+TRACKER = GOOD_AGENT.replace("def make_policy():\n", """def make_policy():
+    from multiprocessing import resource_tracker
+    raise RuntimeError(f"TRACKER {resource_tracker._resource_tracker._fd}")
+""")
+
+
+@needs_root
+def test_the_root_sandbox_does_not_hand_the_child_the_resource_tracker(public_tmp: Path, monkeypatch) -> None:
+    from leaderboard import sandbox
+
+    monkeypatch.setitem(sandbox._ISOLATION, "bwrap", None)  # as on a machine without bubblewrap
+    work = folder(public_tmp / "tracker", "tracker", TRACKER)
+    with pytest.raises(Exception, match="TRACKER") as err:
+        SandboxedPolicy("agent:make_policy", work)
+    assert "TRACKER None" in str(err.value)
