@@ -27,6 +27,7 @@ from metrics import plots
 from metrics.complexity import BARN_COLUMNS, COMPLEXITY_MEASURES
 from metrics.errors import MetricsError
 from metrics.stats import (
+    DEFAULT_TIERS,
     binned,
     compare_predictors,
     correlations,
@@ -35,6 +36,7 @@ from metrics.stats import (
     quasi_glm_fit,
     spread_trend,
     success_rates,
+    tier_of,
 )
 
 __all__ = ["FLOAT_FORMAT", "PLOTS", "SIMILARITY_PREDICTORS", "TABLES", "TIERS", "build_tables", "findings",
@@ -49,7 +51,7 @@ TABLES = (
     "points", "per_scene", "correlations", "glm", "binned", "spread", "comparison", "ranking", "complexity",
 )  # fmt: skip
 """Tables of the report, in the order the HTML shows them."""
-TIERS = (("easy", 0.8), ("medium", 0.5), ("hard", 0.0))
+TIERS = DEFAULT_TIERS
 """Difficulty tiers by (fitted) SR, as :func:`metrics.stats.difficulty_ranking` defaults them."""
 PLOTS = {
     "sr_vs_ss_local_by_policy": "SR vs SS_local, coloured by policy (paper Fig. simulation a)",
@@ -169,14 +171,10 @@ def _glm_table(ep: pd.DataFrame, predictors: list[str]) -> pd.DataFrame:
     return table
 
 
-def _tier(value: float) -> str:
-    bands = sorted(TIERS, key=lambda t: -t[1])
-    return next((name for name, threshold in bands if value >= threshold), bands[-1][0])
-
-
 def _sure(low: pd.Series, high: pd.Series) -> list[bool]:
     """Whether each interval lies within one tier's band (so the tier does not hang on sampling noise)."""
-    return [bool(np.isfinite(a) and np.isfinite(b) and _tier(a) == _tier(b)) for a, b in zip(low, high, strict=True)]
+    return [bool(np.isfinite(a) and np.isfinite(b) and tier_of(a, TIERS) == tier_of(b, TIERS))
+            for a, b in zip(low, high, strict=True)]
 
 
 def _fitted_ranking(ranking: pd.DataFrame, ep: pd.DataFrame, predictors: list[str], name: str) -> pd.DataFrame:
@@ -191,7 +189,7 @@ def _fitted_ranking(ranking: pd.DataFrame, ep: pd.DataFrame, predictors: list[st
     out["fitted_low"] = out["scene"].map(dict(zip(scenes, lo, strict=True))).astype(np.float64)
     out["fitted_high"] = out["scene"].map(dict(zip(scenes, hi, strict=True))).astype(np.float64)
     out["fitted_by"] = name
-    out["fitted_tier"] = [_tier(v) if np.isfinite(v) else "" for v in out["fitted_sr"]]
+    out["fitted_tier"] = [tier_of(v, TIERS) if np.isfinite(v) else "" for v in out["fitted_sr"]]
     out["fitted_tier_sure"] = _sure(out["fitted_low"], out["fitted_high"])
     return out
 

@@ -26,6 +26,7 @@ __all__ = [
     "quasi_glm_fit",
     "spread_trend",
     "success_rates",
+    "tier_of",
     "wilson_interval",
 ]
 
@@ -535,10 +536,21 @@ def compare_predictors(
     return out.sort_values("cv_deviance_explained", ascending=False, kind="stable").reset_index(drop=True)
 
 
+DEFAULT_TIERS = (("easy", 0.8), ("medium", 0.5), ("hard", 0.0))
+"""Difficulty tiers by success rate: easy >= 0.8, medium >= 0.5, else hard."""
+
+
+def tier_of(value: float, tiers: Sequence[tuple[str, float]] = DEFAULT_TIERS) -> str:
+    """The first ``(name, threshold)`` of ``tiers``, highest threshold first, whose threshold ``value`` reaches; the
+    lowest tier when it reaches none."""
+    ordered = sorted(tiers, key=lambda t: -t[1])
+    return next((name for name, threshold in ordered if value >= threshold), ordered[-1][0])
+
+
 def difficulty_ranking(
     episodes: pd.DataFrame,
     fitted: pd.Series | None = None,
-    tiers: Sequence[tuple[str, float]] = (("easy", 0.8), ("medium", 0.5), ("hard", 0.0)),
+    tiers: Sequence[tuple[str, float]] = DEFAULT_TIERS,
     by: str = "scene",
 ) -> pd.DataFrame:
     """Scenes from easiest to hardest by pooled (or fitted) success rate, with Wilson intervals and tiers.
@@ -556,13 +568,5 @@ def difficulty_ranking(
     table = table.sort_values(["key", "sr_low", by], ascending=[False, False, True], kind="stable")
     table = table.reset_index(drop=True)
     table.insert(0, "rank", np.arange(1, len(table) + 1))
-    ordered = sorted(tiers, key=lambda t: -t[1])
-
-    def tier(v: float) -> str:
-        for name, threshold in ordered:
-            if v >= threshold:
-                return name
-        return ordered[-1][0]
-
-    table["tier"] = [tier(v) for v in table["key"]]
+    table["tier"] = [tier_of(v, tiers) for v in table["key"]]
     return table
