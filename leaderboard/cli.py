@@ -122,7 +122,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
         # the evaluator hides the file named by this variable from every sandbox (and reads the secret from it)
         os.environ[SECRET_FILE_ENV] = str(Path(args.secret_file).resolve())
     app = create_app(args.db, load_secret(args.secret_file), default_protocol=args.protocol,
-                     trusted_code=args.trusted_code)  # fmt: skip
+                     trusted_code=args.trusted_code, evaluators=args.evaluators)  # fmt: skip
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")
     return 0
 
@@ -165,4 +165,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--protocol", default="leaderboard-v1", choices=list(PROTOCOLS), help="default upload protocol")
     p.add_argument("--secret-file", default=None, help="operator secret of the test split (else the env vars)")
     p.add_argument("--trusted-code", action="store_true", help=TRUSTED_HELP)
+    p.add_argument("--evaluators", type=int, default=1,
+                   help="submissions evaluated side by side, each in its own evaluator process (default 1)")
     p.set_defaults(func=_cmd_serve)

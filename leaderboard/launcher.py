@@ -6,11 +6,13 @@ This module then runs outside the sandbox, with the evaluator's privileges, and 
 
     bwrap --unshare-all --unshare-user --uid 65534 --gid 65534 --die-with-parent --new-session --cap-drop ALL
           --ro-bind SYSTEM... --ro-bind CODE... --tmpfs DATA --ro-bind /dev/null HIDDEN_FILE...
-          --proc /proc --dev /dev --tmpfs /tmp --tmpfs /var/tmp --tmpfs /dev/shm --bind WORKDIR WORKDIR
+          --proc /proc --dev /dev --size N --tmpfs /tmp --size N --tmpfs /var/tmp --size N --tmpfs /dev/shm
+          --ro-bind WORKDIR WORKDIR
           --chdir WORKDIR -- PYTHON -c "from leaderboard.launcher import child_main; child_main(FD)"
 
-* **What the child sees**: the system folders and the Python code it needs, read-only; its own submission folder
-  (writable); empty private ``/tmp``, ``/var/tmp`` and ``/dev/shm`` (gone when it ends); a ``/proc`` of its own pid
+* **What the child sees**: the system folders, the Python code it needs and its own submission folder, read-only;
+  empty private ``/tmp``, ``/var/tmp`` and ``/dev/shm``, each a tmpfs capped by ``SandboxLimits.disk_bytes``
+  (its only writable places, so the cap is a quota on all it writes; gone when it ends); a ``/proc`` of its own pid
   namespace (no other process, so no ``/proc/PID/environ`` of the evaluator and nothing to ``ptrace``); nothing of
   the operator's home, of the suites (``data/`` is an empty tmpfs: hidden episodes stay hidden) or of the database
   and secret files (each covered by ``/dev/null``).
@@ -69,7 +71,11 @@ def bwrap_command(config: dict[str, Any], python: str, child_args: list[str]) ->
             cmd += ["--ro-bind", top, top]
     # Later mounts cover earlier ones: the private temporary folders first, then the code (a checkout or virtual
     # environment may live under /tmp), then what must stay hidden inside the code, then the submission's folder.
-    cmd += ["--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp", "--tmpfs", "/var/tmp", "--tmpfs", "/dev/shm"]
+    cmd += ["--proc", "/proc", "--dev", "/dev"]
+    sizes = config.get("temp_sizes") or {}
+    for top in ("/tmp", "/var/tmp", "/dev/shm"):
+        # size-capped: what the child writes there is its whole quota (its submission folder is read-only)
+        cmd += [*(["--size", str(int(sizes[top]))] if top in sizes else []), "--perms", "1777", "--tmpfs", top]
     for path in _existing(list(config["code"])):
         cmd += ["--ro-bind", path, path]
     for path in _existing(list(config.get("hide_dirs", ()))):
@@ -78,7 +84,7 @@ def bwrap_command(config: dict[str, Any], python: str, child_args: list[str]) ->
         if os.path.isfile(path):
             cmd += ["--ro-bind", "/dev/null", path]
     workdir = str(config["workdir"])
-    cmd += ["--bind", workdir, workdir, "--chdir", workdir, "--", python, *child_args]
+    cmd += ["--ro-bind", workdir, workdir, "--chdir", workdir, "--", python, *child_args]
     return cmd
 
 

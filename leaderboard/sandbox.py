@@ -7,12 +7,15 @@ imports the submission, enters the sandbox (:func:`enter_sandbox`):
    unprivileged, ``CLONE_NEWUSER | CLONE_NEWNET`` is tried (needs a single-threaded child, hence one BLAS thread).
    Fallback when both are refused: a :func:`sys.addaudithook` hook that raises on every ``socket.*`` event. That
    is bypassable through ``ctypes`` and is reported as ``network: "audit-hook"``, never as isolation.
-2. **Own folder**: ``chdir`` into a fresh working directory holding the unpacked submission; ``HOME`` and
-   ``TMPDIR`` point into it and the environment is replaced by a short whitelist (no operator secret).
-3. **Own user** (when the evaluator runs as root): ``setgroups([])``, ``setgid``/``setuid`` to a dedicated
-   unprivileged uid (``uid_base + pid % 100000``), so the child cannot read the database or the secret file (the
-   storage creates them mode 0600), cannot signal other processes, and ``RLIMIT_NPROC`` counts only its own
-   tasks. ``PR_SET_NO_NEW_PRIVS`` and ``PR_SET_DUMPABLE=0`` are set as well.
+2. **Own folder, private temporary folders**: ``chdir`` into the unpacked submission, mounted read-only; the
+   only writable places are a private ``/tmp``, ``/var/tmp`` and ``/dev/shm``, each a tmpfs capped by
+   ``SandboxLimits.disk_bytes`` (the quota on everything it writes), empty at the start and gone at the end (as
+   root: covered in a private mount namespace, with the code that lay inside them mounted back). ``HOME`` and
+   ``TMPDIR`` point to ``/tmp``; the environment is replaced by a short whitelist (no operator secret).
+3. **Own user** (when the evaluator runs as root): ``setgroups([])``, ``setgid``/``setuid`` to a fresh unprivileged
+   uid per sandbox (:func:`sandbox_uid`: one no process runs as), so the child cannot read the database or the
+   secret file (the storage creates them mode 0600), another submission's files or processes, and
+   ``RLIMIT_NPROC`` counts only its own tasks. ``PR_SET_NO_NEW_PRIVS`` and ``PR_SET_DUMPABLE=0`` are set as well.
 4. **Resource limits** (``resource.setrlimit``, soft = hard): address space, CPU seconds, open files, file size,
    processes (threads count), core dumps off.
 5. **Per-step wall-clock limit**: the parent waits ``step_timeout`` per ``act`` and kills the child otherwise.
@@ -30,11 +33,14 @@ import ctypes
 import dataclasses
 import io
 import json
+import math
 import multiprocessing
 import multiprocessing.context
 import os
 import pickle
+import reprlib
 import resource
+import secrets
 import shlex
 import shutil
 import signal
@@ -57,15 +63,17 @@ from benchmark.policies.process import PolicyFailure, PolicyProcess
 from leaderboard.launcher import ENV_KEEP as _ENV_KEEP
 
 __all__ = [
-    "ISOLATIONS", "SandboxLimits", "SandboxUnavailable", "SandboxedPolicy", "bwrap_works", "enter_sandbox",
-    "expose_interpreter", "isolation", "probe_sandbox", "sandbox_uid",
+    "ISOLATIONS", "TEMP_DIRS", "SandboxLimits", "SandboxUnavailable", "SandboxedPolicy", "bwrap_works", "code_paths",
+    "enter_sandbox", "expose_interpreter", "isolation", "probe_sandbox", "sandbox_uid",
 ]  # fmt: skip
 
 MAX_MESSAGE_BYTES = 1 << 20
 _CLONE_NEWUSER = getattr(os, "CLONE_NEWUSER", 0x10000000)
 _CLONE_NEWNET = getattr(os, "CLONE_NEWNET", 0x40000000)
 _CLONE_NEWNS = getattr(os, "CLONE_NEWNS", 0x00020000)
-_MS_BIND, _MS_REC, _MS_PRIVATE = 4096, 16384, 1 << 18
+_MS_RDONLY, _MS_REMOUNT, _MS_BIND, _MS_REC, _MS_PRIVATE = 1, 32, 4096, 16384, 1 << 18
+TEMP_DIRS = ("/tmp", "/var/tmp", "/dev/shm")
+"""The host's shared temporary folders; each sandbox gets private, size-capped ones instead."""
 _PR_SET_DUMPABLE, _PR_SET_NO_NEW_PRIVS = 4, 38
 
 
@@ -79,7 +87,13 @@ class SandboxLimits:
         open_files: Open file descriptors (``RLIMIT_NOFILE``).
         file_size_bytes: Largest file the child may write (``RLIMIT_FSIZE``), bytes.
         processes: Processes and threads of the sandbox uid (``RLIMIT_NPROC``).
-        uid_base: First uid of the sandbox users (used when the evaluator is root).
+        uid_base: First uid of the sandbox users (used when the evaluator is root): each sandbox gets a fresh one
+            of ``uid_base .. uid_base + 99_999`` that no process uses (:func:`sandbox_uid`).
+        disk_bytes: Everything the child may write, bytes: its submission folder is read-only and its only
+            writable places are private, size-capped tmpfs (``/tmp`` half of it, ``/var/tmp`` and ``/dev/shm`` a
+            quarter each), gone when the sandbox ends. Not enforced for ``trusted-code``.
+        evaluator_memory_bytes: Address space of the evaluator process (``RLIMIT_AS``), bytes: the simulator and
+            the parent side of the sandbox, so that no message a child sends can make it take the machine down.
     """
 
     memory_bytes: int = 4 * 2**30
@@ -88,6 +102,13 @@ class SandboxLimits:
     file_size_bytes: int = 16 * 2**20
     processes: int = 32
     uid_base: int = 200_000
+    disk_bytes: int = 128 * 2**20
+    evaluator_memory_bytes: int = 8 * 2**30
+
+    def temp_sizes(self) -> dict[str, int]:
+        """Bytes of each private temporary folder of the sandbox (their sum is ``disk_bytes``)."""
+        quarter = max(self.disk_bytes // 4, 1 << 16)
+        return {"/tmp": 2 * quarter, "/var/tmp": quarter, "/dev/shm": quarter}
 
 
 def _prctl(option: int, value: int) -> bool:
@@ -172,8 +193,48 @@ def expose_interpreter() -> list[str]:
     return _expose(libc)
 
 
-def _private_mounts(hide: tuple[str, ...]) -> str:
-    """In a new mount namespace: an empty mode-000 file over each file of ``hide``; the interpreter made reachable.
+def _outermost(paths: list[str]) -> list[str]:
+    """The resolved ``paths`` without those that lie inside another one of them."""
+    resolved = sorted({str(Path(p).resolve()) for p in paths if p and os.path.exists(p)})
+    return [p for p in resolved if not any(p != q and Path(p).is_relative_to(q) for q in resolved)]
+
+
+def _private_temp(libc: Any, keep: list[str], read_only: str, sizes: Mapping[str, int]) -> list[str]:
+    """Covers each of :data:`TEMP_DIRS` with an empty tmpfs of ``sizes[dir]`` bytes (mode 1777), then mounts the
+    folders of ``keep`` that lay inside it (the code of a checkout or virtual environment under ``/tmp``, the
+    submission) back at their places, ``read_only`` (the submission folder) read-only. Returns the kept folders.
+
+    The folders are reached after the cover through descriptors opened before it (``/proc/self/fd/N``), so no
+    staging place outside the covered folders is needed.
+    """
+    remounted: list[str] = []
+    for top in TEMP_DIRS:
+        if not os.path.isdir(top):
+            continue
+        inside = [p for p in _outermost(keep) if p != top and Path(p).is_relative_to(Path(top).resolve())]
+        fds = {p: os.open(p, os.O_PATH | os.O_DIRECTORY) for p in inside}
+        try:
+            _mount(libc, "tmpfs", top, "tmpfs", 0, f"size={int(sizes[top])},mode=1777")
+            previous = os.umask(0o022)  # the mount points must be enterable by the sandbox uid
+            try:
+                for path, fd in fds.items():
+                    os.makedirs(path, mode=0o755, exist_ok=True)
+                    _mount(libc, f"/proc/self/fd/{fd}", path, None, _MS_BIND | _MS_REC, None)
+                    if path == str(Path(read_only).resolve()):
+                        _mount(libc, None, path, None, _MS_REMOUNT | _MS_BIND | _MS_RDONLY, None)
+                    remounted.append(path)
+            finally:
+                os.umask(previous)
+        finally:
+            for fd in fds.values():
+                os.close(fd)
+    return remounted
+
+
+def _private_mounts(hide: tuple[str, ...], workdir: Path | None = None,
+                    sizes: Mapping[str, int] | None = None) -> str:  # fmt: skip
+    """In a new mount namespace: an empty mode-000 file over each file of ``hide``; the interpreter made
+    reachable; private size-capped temporary folders and a read-only ``workdir`` (when given).
 
     An interpreter installed under a folder others cannot enter (``/root/.pyenv/...``) would be unreadable
     after the switch of uid; that folder is covered with an empty tmpfs into which the interpreter's prefix is
@@ -191,7 +252,16 @@ def _private_mounts(hide: tuple[str, ...]) -> str:
             hidden += 1
     os.unlink(blank)
     covered = _expose(libc)
-    return f"mountns (hid {hidden} file(s), tmpfs over {covered or 'nothing'})"
+    text = f"mountns (hid {hidden} file(s), tmpfs over {covered or 'nothing'}"
+    if workdir is not None:
+        real = str(Path(workdir).resolve())
+        if not any(real == p or Path(real).is_relative_to(p) for p in (str(Path(t).resolve()) for t in TEMP_DIRS)):
+            # a submission folder outside the temporary folders: made read-only in place
+            _mount(libc, real, real, None, _MS_BIND | _MS_REC, None)
+            _mount(libc, None, real, None, _MS_REMOUNT | _MS_BIND | _MS_RDONLY, None)
+        kept = _private_temp(libc, [*code_paths(Path(workdir)), real], real, sizes or SandboxLimits().temp_sizes())
+        text += f"; private {', '.join(TEMP_DIRS)}; kept {kept or 'nothing'}; submission folder read-only"
+    return text + ")"
 
 
 def enter_sandbox(workdir: Path, limits: SandboxLimits, uid: int | None, hide: tuple[str, ...] = (),
@@ -217,14 +287,14 @@ def enter_sandbox(workdir: Path, limits: SandboxLimits, uid: int | None, hide: t
     if isolation == "bwrap":
         report: dict[str, Any] = {
             "isolation": "bwrap", "network": "bwrap (own network namespace, loopback down)",
-            "mounts": "bwrap (system and code read-only, data/ and secrets hidden, private /tmp /var/tmp /dev/shm, "
-                      "own /proc of its pid namespace)",
+            "mounts": "bwrap (system, code and submission folder read-only, data/ and secrets hidden, private "
+                      "size-capped /tmp /var/tmp /dev/shm, own /proc of its pid namespace)",
         }  # fmt: skip
         return _limit(workdir, limits, report)
     report = {"isolation": isolation, "mounts": "none (not root)"}
     if os.geteuid() == 0:
         try:
-            report["mounts"] = _private_mounts(hide)
+            report["mounts"] = _private_mounts(hide, workdir, limits.temp_sizes())
         except OSError as err:
             report["mounts"] = f"none ({err})"
             if _blocked_ancestor(sys.base_prefix):
@@ -248,9 +318,13 @@ def _limit(workdir: Path, limits: SandboxLimits, report: dict[str, Any], uid: in
     """The steps every sandbox takes last: working folder, environment, resource limits, uid, no new privileges."""
     os.chdir(workdir)
     env = {k: os.environ[k] for k in _ENV_KEEP if k in os.environ}
-    (Path(workdir) / ".tmp").mkdir(exist_ok=True)
-    env.update(HOME=str(workdir), TMPDIR=str(Path(workdir) / ".tmp"), OMP_NUM_THREADS="1", MKL_NUM_THREADS="1",
-               OPENBLAS_NUM_THREADS="1", PYTHONDONTWRITEBYTECODE="1")  # fmt: skip
+    if not os.access(workdir, os.W_OK) or report["isolation"] == "bwrap" or "read-only" in str(report["mounts"]):
+        home = tmp = "/tmp"  # the submission folder is read-only: the private, size-capped /tmp is the place to write
+    else:
+        (Path(workdir) / ".tmp").mkdir(exist_ok=True)
+        home, tmp = str(workdir), str(Path(workdir) / ".tmp")
+    env.update(HOME=home, TMPDIR=tmp, OMP_NUM_THREADS="1", MKL_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
+               PYTHONDONTWRITEBYTECODE="1")  # fmt: skip
     os.environ.clear()
     os.environ.update(env)
     sys.path.insert(0, str(workdir))
@@ -378,14 +452,59 @@ def _safe_loads(data: bytes) -> Any:
     return value
 
 
+MAX_OBSERVATION_VALUES = 1 << 17
+"""Most numbers one observation of a sandboxed policy may hold (the paper's 60 x 60 x 3 local map holds 10,800,
+a 360-beam scan 362): the evaluator builds and sends one per step, so a declaration cannot make it build huge ones."""
+MAX_SETTINGS, MAX_NAME_CHARS = 32, 64
+_SCALARS = (bool, int, float, str, type(None))
+
+
+def _short(value: Any, chars: int = 80) -> str:
+    text = reprlib.repr(value)
+    return text if len(text) <= chars else text[: chars - 3] + "..."
+
+
 def _clean_spec(spec: Any) -> ObservationSpec:
-    """A fresh, validated ObservationSpec built from the child's declaration."""
+    """A fresh, validated ObservationSpec built from the child's declaration: a registered observation whose settings
+    are at most :data:`MAX_SETTINGS` plain scalars its constructor accepts, a valid LiDAR, and observations of at most
+    :data:`MAX_OBSERVATION_VALUES` numbers. Every message quotes the child's values through :func:`reprlib.repr`, so
+    no declaration can make an error message large."""
+    import gymnasium
+
+    from benchmark.observations import get_observation
+
     if not isinstance(spec, ObservationSpec) or not isinstance(spec.lidar, LidarConfig):
         raise PolicyFailure(f"the policy declared {type(spec).__name__}, not an ObservationSpec")
     if not isinstance(spec.name, str) or not isinstance(spec.settings, Mapping):
         raise PolicyFailure("the policy's ObservationSpec has a non-string name or non-mapping settings")
-    lidar = LidarConfig(**{k: v for k, v in asdict(spec.lidar).items()})
-    return ObservationSpec(str(spec.name), dict(spec.settings), lidar)
+    name, settings = spec.name[: MAX_NAME_CHARS + 1], spec.settings
+    if len(name) > MAX_NAME_CHARS or len(settings) > MAX_SETTINGS:
+        raise PolicyFailure(f"the policy's ObservationSpec has a name over {MAX_NAME_CHARS} characters or more than "
+                            f"{MAX_SETTINGS} settings")  # fmt: skip
+    for key, value in settings.items():
+        if not (isinstance(key, str) and len(key) <= MAX_NAME_CHARS and type(value) in _SCALARS
+                and (not isinstance(value, str) or len(value) <= 200)):  # fmt: skip
+            raise PolicyFailure(f"observation setting {_short(key)}={_short(value)} is not allowed: settings are "
+                                "short names with plain numbers, booleans or short strings")  # fmt: skip
+    fields = asdict(spec.lidar)
+    if not all(type(v) in _SCALARS for v in fields.values()):
+        raise PolicyFailure(f"the policy's LiDAR {_short(fields, 200)} holds values that are not plain numbers")
+    sizes = [abs(v) for v in settings.values() if isinstance(v, int) and not isinstance(v, bool)]
+    if math.prod(sizes) > 16 * MAX_OBSERVATION_VALUES:
+        # a cheap bound before any space is built (building one allocates arrays of its full shape): no registered
+        # observation holds more than a few numbers per unit of the product of its integer settings
+        raise PolicyFailure(f"the policy's observation {name!r} declares sizes {_short(sizes)} whose product is over "
+                            f"{16 * MAX_OBSERVATION_VALUES}; declare smaller settings")  # fmt: skip
+    try:
+        lidar = LidarConfig(**fields)
+        observation = get_observation(name, **settings)
+        values = gymnasium.spaces.flatdim(observation.space())
+    except Exception as err:  # the constructors' own checks (types, ranges) of values the child chose
+        raise PolicyFailure(f"the policy's observation {_short(name)} is not valid: {_short(str(err), 300)}") from None
+    if values > MAX_OBSERVATION_VALUES:
+        raise PolicyFailure(f"the policy's observation {name!r} holds {values} numbers per step, more than the "
+                            f"sandbox allows ({MAX_OBSERVATION_VALUES}); declare smaller settings")  # fmt: skip
+    return ObservationSpec(name, dict(settings), lidar)
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -491,20 +610,26 @@ def _launcher_process(target: Any, args: tuple[Any, ...], folder: Path, config: 
     return proc
 
 
-def _launcher_config(workdir: Path, uid: int | None, hide: tuple[str, ...]) -> dict[str, Any]:
+def code_paths(workdir: Path) -> list[str]:
+    """The folders a sandboxed child's Python needs (interpreter prefixes, the package's source root, ``sys.path``),
+    never one that holds others' files (the temporary folders, a home: a ``python -m`` started there puts it on
+    ``sys.path``) nor one that holds or lies inside the submission folder ``workdir``."""
     import benchmark
-    from scenegen.suites import DATA_DIR
 
     root = Path(benchmark.__file__).resolve().parents[1]  # the source tree of an editable install, or site-packages
     code = [sys.base_prefix, sys.prefix, str(root), *(p for p in sys.path if p and os.path.isdir(p))]
     work = workdir.resolve()
-    # Never a folder that holds others' files: the temporary folders or a home (a `python -m` started there puts
-    # it on sys.path), nor one that holds this or other submissions' folders.
-    shared = {Path(p) for p in ("/", "/tmp", "/var/tmp", "/dev/shm", "/home", "/root")} | {Path.home()}
-    keep = [p for p in dict.fromkeys(code)
+    shared = {Path(p) for p in ("/", *TEMP_DIRS, "/home", "/root")} | {Path.home()}
+    return [p for p in dict.fromkeys(code)
             if Path(p).resolve() not in shared and not work.is_relative_to(Path(p).resolve())
             and not Path(p).resolve().is_relative_to(work)]  # fmt: skip
-    return {"workdir": str(workdir), "uid": uid, "hide": list(hide), "hide_dirs": [str(DATA_DIR)], "code": keep}
+
+
+def _launcher_config(workdir: Path, uid: int | None, hide: tuple[str, ...], limits: SandboxLimits) -> dict[str, Any]:
+    from scenegen.suites import DATA_DIR
+
+    return {"workdir": str(workdir), "uid": uid, "hide": list(hide), "hide_dirs": [str(DATA_DIR)],
+            "code": code_paths(workdir), "temp_sizes": limits.temp_sizes()}  # fmt: skip
 
 
 def _shared_uid_limits(limits: SandboxLimits, uid: int | None) -> SandboxLimits:
@@ -517,8 +642,16 @@ def _shared_uid_limits(limits: SandboxLimits, uid: int | None) -> SandboxLimits:
 
 
 def sandbox_uid(limits: SandboxLimits) -> int | None:
-    """The uid the next sandbox of this process runs as (None unless running as root)."""
-    return limits.uid_base + os.getpid() % 100_000 if os.geteuid() == 0 else None
+    """A fresh uid for the next sandbox (None unless running as root): drawn from ``limits.uid_base`` ..
+    ``uid_base + 99_999`` until one no process runs as, so two evaluations (of one evaluator or of several side
+    by side) never share a uid, and nothing one left behind belongs to the next."""
+    if os.geteuid() != 0:
+        return None
+    for _ in range(100):
+        uid = limits.uid_base + secrets.randbelow(100_000)
+        if _threads_of_uid(uid) == 0:
+            return uid
+    raise SandboxUnavailable(f"no free sandbox uid in {limits.uid_base}..{limits.uid_base + 99_999} after 100 tries")
 
 
 def _kill_uid(uid: int) -> int:
@@ -566,6 +699,9 @@ class SandboxedPolicy(PolicyProcess):
             operator trusts.
         hide_episodes: Tell the policy nothing of which episode it runs (a hidden protocol's secret selection):
             ``reset`` gets the suite and the robot's limits, with scene ``""``, episode ``-1`` and seed ``0``.
+        deadline: ``time.monotonic()`` instant by which the whole evaluation must end (a protocol's
+            ``max_wall_s`` from its start), or None: every wait for the child ends there, and the child is
+            killed with a PolicyFailure that says so, however much of its per-step limit is left.
 
     Raises:
         SandboxUnavailable: no isolation here and ``trusted_code`` is False.
@@ -573,8 +709,9 @@ class SandboxedPolicy(PolicyProcess):
 
     def __init__(self, spec: str, workdir: Path, limits: SandboxLimits | None = None, step_timeout: float = 1.0,
                  start_timeout: float = 60.0, hide: tuple[str, ...] = (), trusted_code: bool = False,
-                 hide_episodes: bool = False) -> None:  # fmt: skip
+                 hide_episodes: bool = False, deadline: float | None = None) -> None:  # fmt: skip
         self.hide_episodes = hide_episodes
+        self.deadline = deadline
         self.workdir = Path(workdir)
         self.hide = tuple(hide)
         self.limits = limits or SandboxLimits()
@@ -593,7 +730,7 @@ class SandboxedPolicy(PolicyProcess):
             return super()._process(target, args)
         if self._launch_dir is None:
             self._launch_dir = Path(tempfile.mkdtemp(prefix="scenebench-launch-"))
-        config = _launcher_config(self.workdir, self.uid, self.hide)
+        config = _launcher_config(self.workdir, self.uid, self.hide, self.limits)
         return _launcher_process(target, args, self._launch_dir, config)
 
     def _episode(self, episode: EpisodeInfo) -> EpisodeInfo:
@@ -613,6 +750,16 @@ class SandboxedPolicy(PolicyProcess):
 
     def _accept(self, spec: Any) -> ObservationSpec:
         return _clean_spec(spec)  # the child is untrusted: rebuild its announced spec from plain values
+
+    def _await(self, timeout: float, what: str) -> None:
+        if self.deadline is not None and (left := self.deadline - time.monotonic()) < timeout:
+            assert self._conn is not None
+            if not self._conn.poll(max(left, 0.0)):
+                self._kill()
+                raise PolicyFailure(f"policy {self.spec!r} was still running at the evaluation's deadline, during "
+                                    f"{what} (killed)")  # fmt: skip
+            return
+        super()._await(timeout, what)
 
     def _receive(self, timeout: float, what: str) -> tuple[str, Any]:
         self._await(timeout, what)
@@ -672,7 +819,8 @@ def probe_sandbox(workdir: Path, limits: SandboxLimits | None = None, hide: tupl
     args = (child, str(workdir), _shared_uid_limits(limits, uid), uid, tuple(hide), mode)
     with tempfile.TemporaryDirectory(prefix="scenebench-launch-") as launch:
         if mode == "bwrap":
-            proc = _launcher_process(_probe_main, args, Path(launch), _launcher_config(workdir, uid, tuple(hide)))
+            config = _launcher_config(workdir, uid, tuple(hide), limits)
+            proc = _launcher_process(_probe_main, args, Path(launch), config)
         else:
             proc = ctx.Process(target=_probe_main, args=args, daemon=True)
         proc.start()

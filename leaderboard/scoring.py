@@ -161,7 +161,8 @@ def evaluate_submission(
         try:
             policy = SandboxedPolicy(manifest.policy, folder, limits, protocol.step_timeout_s,
                                      protocol.start_timeout_s, hide, trusted_code,
-                                     hide_episodes=protocol.needs_secret)  # fmt: skip
+                                     hide_episodes=protocol.needs_secret,
+                                     deadline=start + protocol.max_wall_s)  # fmt: skip
         except PolicyFailure as err:
             raise EvaluationFailed(str(err)) from None
         if policy.observation.name != manifest.observation:

@@ -32,7 +32,7 @@ from leaderboard.protocol import PROTOCOLS, get_protocol
 from leaderboard.sandbox import isolation
 from leaderboard.storage import Store, to_json
 from leaderboard.submission import MAX_ARCHIVE_BYTES, validate_archive
-from leaderboard.worker import Worker
+from leaderboard.worker import WorkerPool
 from metrics.leaderboard_scores import PRIMARY_SCORE, TIE_BREAK
 
 __all__ = ["create_app"]
@@ -135,7 +135,8 @@ def _isolation(name: str) -> str:
 
 
 def create_app(db: str | Path, secret: bytes | None = None, default_protocol: str = "leaderboard-v1",
-               worker: bool = True, poll_s: float = 1.0, trusted_code: bool = False) -> FastAPI:  # fmt: skip
+               worker: bool = True, poll_s: float = 1.0, trusted_code: bool = False,
+               evaluators: int = 1) -> FastAPI:  # fmt: skip
     """The web app over the database ``db``; with ``worker``, a background :class:`Worker` evaluates the queue.
 
     Args:
@@ -145,11 +146,14 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
         worker: Start the evaluation worker with the app.
         poll_s: Worker's queue poll interval, s.
         trusted_code: Evaluate uploads even where no sandbox isolates them (the page marks their scores).
+        evaluators: Submissions evaluated side by side, each in its own evaluator process (:class:`WorkerPool`).
 
     Raises:
         SandboxUnavailable: ``worker`` on a machine where no sandbox isolates, without ``trusted_code``.
     """
     get_protocol(default_protocol)
+    if not isinstance(evaluators, int) or evaluators < 1:
+        raise LeaderboardError(f"--evaluators {evaluators!r} must be an integer >= 1")
     if worker:
         isolation(trusted_code)  # refuse to serve strangers' code unisolated before accepting any upload
     store = Store(db)
@@ -157,7 +161,7 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     @contextlib.asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         if worker:
-            app.state.worker = Worker(store, secret, poll_s=poll_s, trusted_code=trusted_code)
+            app.state.worker = WorkerPool(store, evaluators, secret=secret, poll_s=poll_s, trusted_code=trusted_code)
             app.state.worker.start()
         yield
         if app.state.worker is not None:

@@ -23,16 +23,21 @@ from leaderboard.protocol import get_protocol
 from leaderboard.sandbox import SandboxLimits
 from leaderboard.storage import Store
 
-__all__ = ["Evaluator", "Worker", "evaluate_in_process", "run_queue"]
+__all__ = ["Evaluator", "Worker", "WorkerPool", "evaluate_in_process", "run_queue"]
 
 
 def _evaluator(conn: Any, db_path: str, secret: bytes | None, limits: SandboxLimits | None,
                trusted_code: bool = False) -> None:  # fmt: skip
     """Evaluator process: evaluates each submission id it receives, answers with the final status."""
     import os
+    import resource
 
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    cap = (limits or SandboxLimits()).evaluator_memory_bytes
+    _, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard == resource.RLIM_INFINITY or hard > cap:  # never raise a limit the operator already set lower
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
     from leaderboard.scoring import evaluate_submission
 
     store = Store(db_path)
@@ -151,14 +156,18 @@ class Worker(threading.Thread):
         poll_s: Seconds between looks at an empty queue (a new upload calls :meth:`wake`).
         on_done: Called with each finished submission id (tests use it).
         trusted_code: As :class:`Evaluator`.
+        requeue: Put submissions left ``running`` back in the queue when starting (only the first worker of a
+            server does: the others' claims are live).
+        name: Thread name.
     """
 
     def __init__(self, store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None,
                  poll_s: float = 2.0, on_done: Callable[[int], None] | None = None,
-                 trusted_code: bool = False) -> None:  # fmt: skip
-        super().__init__(name="leaderboard-worker", daemon=True)
+                 trusted_code: bool = False, requeue: bool = True,
+                 name: str = "leaderboard-worker") -> None:  # fmt: skip
+        super().__init__(name=name, daemon=True)
         self.store, self.secret, self.limits, self.poll_s, self.on_done = store, secret, limits, poll_s, on_done
-        self.trusted_code = trusted_code
+        self.trusted_code, self.requeue = trusted_code, requeue
         self._wake = threading.Event()
         self._stop = threading.Event()
 
@@ -172,7 +181,8 @@ class Worker(threading.Thread):
         self._wake.set()
 
     def run(self) -> None:
-        self.store.requeue_running()
+        if self.requeue:
+            self.store.requeue_running()
         evaluator = Evaluator(self.store, self.secret, self.limits, self.trusted_code)
         try:
             self._loop(evaluator)
@@ -192,3 +202,37 @@ class Worker(threading.Thread):
                 self.store.fail(sid, f"worker error: {type(err).__name__}: {err}")
             if self.on_done is not None:
                 self.on_done(sid)
+
+
+class WorkerPool:
+    """``n`` :class:`Worker` threads over one queue, each with its own evaluator process, so one slow submission
+    holds one evaluator and not the whole leaderboard (``serve --evaluators N``). Claims are atomic in the
+    database (:meth:`Store.claim_next`), so no submission is evaluated twice.
+
+    Args:
+        store: The database.
+        n: Evaluators side by side (>= 1).
+        **kwargs: As :class:`Worker` (``secret``, ``limits``, ``poll_s``, ``on_done``, ``trusted_code``).
+    """
+
+    def __init__(self, store: Store, n: int = 1, **kwargs: Any) -> None:
+        if not isinstance(n, int) or n < 1:
+            raise ValueError(f"evaluators={n!r} must be an integer >= 1")
+        self.workers = [Worker(store, requeue=False, name=f"leaderboard-worker-{i}", **kwargs) for i in range(n)]
+        self.store = store
+
+    def start(self) -> None:
+        """Re-queues what a dead server left ``running``, then starts every worker."""
+        self.store.requeue_running()
+        for worker in self.workers:
+            worker.start()
+
+    def wake(self) -> None:
+        """Looks at the queue now (every idle worker)."""
+        for worker in self.workers:
+            worker.wake()
+
+    def stop(self) -> None:
+        """Stops every worker after its current evaluation."""
+        for worker in self.workers:
+            worker.stop()

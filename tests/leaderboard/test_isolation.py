@@ -416,3 +416,74 @@ def test_the_root_sandbox_does_not_hand_the_child_the_resource_tracker(public_tm
     with pytest.raises(Exception, match="TRACKER") as err:
         SandboxedPolicy("agent:make_policy", work)
     assert "TRACKER None" in str(err.value)
+
+
+LITTER = GOOD_AGENT.replace("    def act(self, obs):\n", """    def act(self, obs):
+        import json, os
+        out = {"found": [], "shm": sorted(os.listdir("/dev/shm")), "tmp": sorted(os.listdir("/tmp"))}
+        try:
+            out["found"].append(open("/tmp/left-by-first").read())
+        except OSError as err:
+            out["read_left"] = type(err).__name__
+        # leave something behind: a private file in /tmp and 1 MB in /dev/shm
+        fd = os.open("/tmp/left-by-first", os.O_CREAT | os.O_WRONLY, 0o600)
+        os.write(fd, b"first was here")
+        os.close(fd)
+        open("/dev/shm/shm-by-first", "wb").write(b"x" * 2**20)
+        try:
+            open("written-in-own-folder", "w").write("x")
+            out["own_folder"] = "written"
+        except OSError as err:
+            out["own_folder"] = type(err).__name__
+        total, error = 0, None
+        for i in range(64):  # 1 MiB files until the quota stops it (a file-size limit alone would not)
+            try:
+                with open(f"/tmp/fill-{i}", "wb") as fh:
+                    fh.write(b"y" * 2**20)
+                total += 2**20
+            except OSError as err:
+                error = err.errno
+                break
+        out["written"], out["errno"] = total, error
+        raise RuntimeError("REPORT" + json.dumps(out) + "END")
+""")
+
+
+@pytest.mark.parametrize("mode", ["bwrap", "root"])
+def test_each_evaluation_gets_a_fresh_uid_and_private_capped_temp_folders(public_tmp: Path, mode: str,
+                                                                          monkeypatch) -> None:  # fmt: skip
+    import errno
+
+    from leaderboard import sandbox
+
+    if os.geteuid() != 0:
+        pytest.skip("the uid switch needs root (CI runs as root)")
+    if mode == "bwrap" and not bwrap_works():
+        pytest.skip("bubblewrap is not installed (apt-get install bubblewrap)")
+    if mode == "root":
+        monkeypatch.setitem(sandbox._ISOLATION, "bwrap", None)  # as on a machine without bubblewrap
+    limits = SandboxLimits(uid_base=OWN_UID_BASE, disk_bytes=16 * 2**20)  # /tmp holds 8 MiB
+    reports, uids = [], []
+    mark = public_tmp.name  # unique: a file of this name on the host can only come from this test
+    for i in range(2):
+        agent = LITTER.replace("left-by-first", f"left-{mark}").replace("shm-by-first", f"shm-{mark}")
+        work = folder(public_tmp / f"litter{i}", "litter", agent.replace("/tmp/fill-", f"/tmp/fill-{mark}-"))
+        policy = SandboxedPolicy("agent:make_policy", work, limits)
+        assert policy.isolation == mode
+        uids.append(policy.uid)
+        try:
+            with pytest.raises(Exception, match="REPORT") as err:
+                policy.act({"goal": (1.0, 0.0)})
+        finally:
+            policy.close()
+        reports.append(_report(str(err.value)))
+        assert not (work / "written-in-own-folder").exists()
+    first, second = reports
+    assert uids[0] != uids[1] and all(OWN_UID_BASE <= u < OWN_UID_BASE + 100_000 for u in uids)
+    assert second["found"] == [] and second["read_left"] == "FileNotFoundError"  # nothing of the first is left
+    assert first["shm"] == second["shm"] == [] and f"left-{mark}" not in second["tmp"]
+    for report in reports:
+        assert report["own_folder"] in ("OSError", "PermissionError")  # read-only: EROFS
+        assert report["errno"] == errno.ENOSPC and report["written"] <= 8 * 2**20  # the quota, not the host's disk
+    assert not Path(f"/tmp/left-{mark}").exists() and not Path(f"/dev/shm/shm-{mark}").exists()
+    assert not any(Path("/tmp").glob(f"fill-{mark}-*"))
