@@ -2,12 +2,15 @@
 
 ``episodes.jsonl`` is the journal: the runner appends one JSON line per finished episode with a single
 ``write`` + ``fsync`` (O_APPEND), so a killed run keeps every episode it finished and at worst leaves a torn last
-line, which readers ignore. ``episodes.parquet`` and ``episodes.csv`` are snapshots of the journal, rewritten
-atomically (temporary file + rename) as the run goes and at its end. Columns: DESIGN.md section 5, plus ``error``.
+line, which readers ignore. A write that fails (full disk, read-only folder) is undone, and the next append closes
+any torn line first, so neither can swallow a later row. ``episodes.parquet`` and ``episodes.csv`` are snapshots of
+the journal, rewritten atomically (temporary file + rename) as the run goes and at its end. Columns: DESIGN.md
+section 5, plus ``error``.
 """
 
 from __future__ import annotations
 
+import errno
 import json
 import math
 import os
@@ -30,12 +33,32 @@ JOURNAL = "episodes.jsonl"
 
 
 def append_row(run_dir: Path, row: Mapping[str, Any]) -> None:
-    """Appends one episode row to the journal atomically (one write of one line, then fsync)."""
+    """Appends one episode row to the journal atomically (one write of one line, then fsync).
+
+    Raises:
+        OSError: the journal cannot be opened or written (its ``filename`` is the journal); the journal then holds
+            exactly what it held before the call.
+    """
     line = (json.dumps({k: row[k] for k in COLUMNS}, allow_nan=True) + "\n").encode()
-    fd = os.open(run_dir / JOURNAL, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    path = run_dir / JOURNAL
+    fd = os.open(path, os.O_RDWR | os.O_APPEND | os.O_CREAT, 0o644)
     try:
-        os.write(fd, line)
-        os.fsync(fd)
+        size = os.fstat(fd).st_size
+        if size and os.pread(fd, 1, size - 1) != b"\n":
+            # A torn last line (a killed run, a full disk) would otherwise join this row into one unreadable line.
+            line = b"\n" + line
+        try:
+            if os.write(fd, line) != len(line):  # a full disk takes part of the line without an error
+                raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), str(path))
+            os.fsync(fd)
+        except OSError as err:
+            try:
+                os.ftruncate(fd, size)  # no half row stays behind
+            except OSError:
+                pass
+            if err.filename is None:
+                err.filename = str(path)
+            raise
     finally:
         os.close(fd)
 
@@ -52,7 +75,7 @@ def read_journal(run_dir: Path) -> list[dict[str, Any]]:
                 break  # torn final write of a killed run
             try:
                 row = json.loads(raw)
-            except json.JSONDecodeError:
+            except (json.JSONDecodeError, RecursionError):
                 continue
             rows[(row["scene"], int(row["episode"]))] = row
     return list(rows.values())
@@ -71,8 +94,17 @@ def to_frame(rows: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
 
 def _atomic(path: Path, write) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    write(tmp)
-    os.replace(tmp, path)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except OSError as err:
+        try:  # the old file stays whole; no half-written temporary is left next to it
+            tmp.unlink(missing_ok=True)
+        except OSError:
+            pass
+        if err.filename is None:  # pyarrow names the file in its message only
+            err.filename = str(tmp)
+        raise
 
 
 def write_tables(run_dir: Path) -> pd.DataFrame:

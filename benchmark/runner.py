@@ -5,6 +5,8 @@ worker processes, or Ray tasks. What runs inside a worker (caches, one episode, 
 episodes sharing one policy process, the episode metrics) is :mod:`benchmark.worker`. The main process alone
 appends finished rows to the journal (:mod:`benchmark.results`), so a killed run keeps every finished episode and
 ``resume`` skips them. Rows do not depend on the backend, the number of workers or slots, or the order tasks ran.
+A run folder that stops taking writes (read-only, full, permissions changed) stops the run with one
+:class:`RunError` naming the file; the rows already journaled stay intact and ``resume`` finishes the run.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ import queue
 import subprocess
 import time
 import zlib
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Generator, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -30,7 +32,7 @@ from tqdm import tqdm
 from benchmark.env import package_version
 from benchmark.errors import BenchmarkError
 from benchmark.policies import resolve_policy
-from benchmark.results import append_row, read_journal, write_tables
+from benchmark.results import JOURNAL, append_row, read_journal, write_tables
 from benchmark.worker import (
     CLEARANCE_CAP_M,
     EpisodeTask,
@@ -184,7 +186,7 @@ def _check_resume(cfg: RunConfig, suite: Any) -> None:
         raise RunError(f"cannot resume {cfg.out}: settings differ from the first attempt (old, new): {mismatch}")
 
 
-def _local_results(tasks: list[EpisodeTask], workers: int, slots: int) -> Iterator[dict[str, Any]]:
+def _local_results(tasks: list[EpisodeTask], workers: int, slots: int) -> Generator[dict[str, Any], None, None]:
     if workers > 1:
         yield from _worker_processes(tasks, workers, slots)
         return
@@ -224,6 +226,8 @@ def _worker_processes(tasks: list[EpisodeTask], workers: int, slots: int) -> Ite
                 yield payload
             elif kind == "done":
                 running -= 1
+            elif kind == "oserror":  # e.g. an MCAP log the run folder no longer takes: handled as in one process
+                raise OSError(*payload)
             else:
                 raise RunError(f"a worker crashed; rows so far are kept, --resume finishes the run:\n{payload}")
     finally:
@@ -234,7 +238,9 @@ def _worker_processes(tasks: list[EpisodeTask], workers: int, slots: int) -> Ite
             proc.join(10)
 
 
-def _ray_results(tasks: list[EpisodeTask], workers: int, address: str | None, slots: int) -> Iterator[dict[str, Any]]:
+def _ray_results(
+    tasks: list[EpisodeTask], workers: int, address: str | None, slots: int
+) -> Generator[dict[str, Any], None, None]:
     """Ray tasks of up to ``2 * slots`` episodes each, every one a lane (rows come back per Ray task)."""
     try:
         import ray
@@ -284,7 +290,8 @@ def run(cfg: RunConfig, progress: bool = True) -> Path:
     """Runs (or resumes) a suite with a policy; returns the run folder.
 
     Raises:
-        RunError: unknown scenes, bad episode counts, a run folder that cannot be resumed, or an unwritable folder.
+        RunError: unknown scenes, bad episode counts, a run folder that cannot be resumed, or an unwritable folder
+            (also when it stops taking writes mid-run: the rows written so far are kept for ``resume``).
     """
     if cfg.workers < 1:
         raise RunError(f"--workers {cfg.workers} must be >= 1")
@@ -304,22 +311,57 @@ def run(cfg: RunConfig, progress: bool = True) -> Path:
         _check_resume(cfg, suite)
     done = {(r["scene"], int(r["episode"])) for r in read_journal(cfg.out)}
     todo = [t for t in tasks if (t.scene, t.episode) not in done]
-    _write_manifest(cfg, suite, tasks, "running")
-    results: Iterable[dict[str, Any]]
-    if cfg.backend == "ray":
-        results = _ray_results(todo, cfg.workers, cfg.ray_address, cfg.slots)
-    else:
-        results = _local_results(todo, cfg.workers, cfg.slots)
-    last_tables = time.monotonic()
-    with tqdm(total=len(tasks), initial=len(tasks) - len(todo), desc=f"{cfg.policy} on {suite.name}",
-              unit="ep", disable=not progress) as bar:  # fmt: skip
-        for row in results:
-            append_row(cfg.out, row)
-            bar.update(1)
-            bar.set_postfix_str(f"{row['scene']}/{row['episode']} {row['outcome']}", refresh=False)
-            if time.monotonic() - last_tables > 10:
-                write_tables(cfg.out)
-                last_tables = time.monotonic()
-    write_tables(cfg.out)
-    _write_manifest(cfg, suite, tasks, "finished")
+    results: Generator[dict[str, Any], None, None] | None = None
+    try:
+        _write_manifest(cfg, suite, tasks, "running")
+        if cfg.backend == "ray":
+            results = _ray_results(todo, cfg.workers, cfg.ray_address, cfg.slots)
+        else:
+            results = _local_results(todo, cfg.workers, cfg.slots)
+        last_tables = time.monotonic()
+        with tqdm(total=len(tasks), initial=len(tasks) - len(todo), desc=f"{cfg.policy} on {suite.name}",
+                  unit="ep", disable=not progress) as bar:  # fmt: skip
+            for row in results:
+                append_row(cfg.out, row)
+                bar.update(1)
+                bar.set_postfix_str(f"{row['scene']}/{row['episode']} {row['outcome']}", refresh=False)
+                if time.monotonic() - last_tables > 10:
+                    write_tables(cfg.out)
+                    last_tables = time.monotonic()
+        write_tables(cfg.out)
+        _write_manifest(cfg, suite, tasks, "finished")
+    except OSError as err:
+        if not _inside(err.filename, cfg.out):
+            raise
+        raise _unwritable(cfg, err, len(tasks)) from None
+    finally:
+        if results is not None:
+            _close_quietly(results)
     return cfg.out
+
+
+def _inside(filename: Any, folder: Path) -> bool:
+    """Whether an OSError's ``filename`` lies in ``folder`` (the run folder's own files, not the suite or a policy)."""
+    if filename is None:
+        return False
+    # abspath, not resolve: the journal may be a link to another disk, and it still is the run folder's file
+    return Path(os.path.abspath(os.fsdecode(filename))).is_relative_to(os.path.abspath(folder))
+
+
+def _unwritable(cfg: RunConfig, err: OSError, total: int) -> RunError:
+    kept = len(read_journal(cfg.out))  # reading still works in a read-only folder
+    reason = os.strerror(err.errno) if err.errno else str(err)  # pyarrow's strerror repeats the path
+    return RunError(
+        f"cannot write {os.fsdecode(err.filename)} ({reason}); the run stopped with {kept} of {total} "
+        f"episodes kept in {cfg.out / JOURNAL}: make {cfg.out} writable (or free disk space) and rerun with --resume"
+    )
+
+
+def _close_quietly(results: Generator[dict[str, Any], None, None]) -> None:
+    """Stops the workers behind ``results`` (a generator), e.g. when the journal refused a row."""
+    try:
+        results.close()
+    except OSError:
+        # The run already stopped on a folder that takes no writes; a log that cannot be finished now is one of the
+        # episodes without a row, which --resume runs again.
+        pass

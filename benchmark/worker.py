@@ -362,7 +362,8 @@ def _die_with_parent(parent: int) -> None:
 
 def lane_process(tasks: Any, results: Any, slots: int, parent: int) -> None:
     """Body of a local worker process: runs tasks from the ``tasks`` queue (None ends) in a lane, putting
-    ``("row", row)`` on ``results`` per episode, then ``("done", None)``; ``("crash", text)`` if our code raises.
+    ``("row", row)`` on ``results`` per episode, then ``("done", None)``; ``("oserror", (errno, strerror,
+    filename))`` if a file cannot be written or read, ``("crash", text)`` if our code raises otherwise.
     ``parent`` is the pid of the run's main process; the worker ends when it is gone."""
     import traceback
 
@@ -377,6 +378,8 @@ def lane_process(tasks: Any, results: Any, slots: int, parent: int) -> None:
         for row in run_lane(pull(), slots):
             results.put(("row", row))
         results.put(("done", None))
+    except OSError as err:  # the main process decides whether it is the run folder (one line) or a crash
+        results.put(("oserror", (err.errno, err.strerror, err.filename)))
     except BaseException:
         results.put(("crash", traceback.format_exc()))
     finally:

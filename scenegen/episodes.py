@@ -102,7 +102,7 @@ def episodes_from_json(text: str, source: str = "episodes.json") -> tuple[dict, 
             Episode(int(e["index"]), tuple(float(v) for v in e["start"]), tuple(float(v) for v in e["goal"]))
             for e in data["episodes"]
         ]
-    except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
+    except (json.JSONDecodeError, KeyError, TypeError, ValueError, RecursionError) as err:
         raise SuiteError(
             f"{source} is corrupt ({type(err).__name__}: {err}); rebuild with `scenebench suite build`"
         ) from None

@@ -53,14 +53,19 @@ def load_scene(path: str | os.PathLike[str]) -> Scene:
     """Reads a scene from its folder or its ``scene.json``.
 
     Raises:
-        SceneFormatError: missing or corrupt file (the bad field is named).
+        SceneFormatError: missing, binary or corrupt file (the bad field is named).
     """
     p = scene_json_path(path)
     try:
-        text = p.read_text()
+        text = p.read_text(encoding="utf-8")
     except OSError as err:
         raise SceneFormatError(
             f"cannot read scene {str(p)!r} ({err.strerror}); give a scene folder or scene.json"
+        ) from None
+    except UnicodeDecodeError as err:  # an image or other binary file passed where a scene was expected
+        raise SceneFormatError(
+            f"scene {str(p)!r} is not a UTF-8 JSON text (byte {err.object[err.start]:#04x} at offset {err.start}); "
+            "give a scene folder or scene.json (a map is a map_server .yaml, .png or .pgm)"
         ) from None
     return scene_from_json(text, source=str(p))
 

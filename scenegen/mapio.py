@@ -34,6 +34,11 @@ Writing (:func:`save_map`) produces the DESIGN.md pair: ``<stem>.png`` with occu
 order. Output is byte-deterministic for a given OpenCV build (fixed key order, shortest round-trip float text,
 PNG compression level 9).
 
+Untrusted files stay cheap to refuse: an image above :data:`MAX_MAP_PIXELS` is refused from its header before
+it is decoded (PNG, PGM/PPM/PBM; any other format OpenCV reads right after decoding, before the float
+conversion that costs most memory), YAML aliases (``*name``, the "billion laughs" bomb) are refused, and any value
+of the file quoted in a message is cut to about 200 characters.
+
 Errors are :class:`scenegen.errors.MapFormatError` with a one-line message naming the bad value or path and the fix.
 """
 
@@ -42,6 +47,8 @@ from __future__ import annotations
 import math
 import os
 import re
+import reprlib
+import struct
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -57,6 +64,7 @@ __all__ = [
     "DEFAULT_OCCUPIED_THRESH",
     "DEFAULT_RESOLUTION",
     "MAP_MODES",
+    "MAX_MAP_PIXELS",
     "PNG_FREE",
     "PNG_OCCUPIED",
     "PNG_UNKNOWN",
@@ -79,12 +87,32 @@ PNG_FREE = 254
 """Pixel value of a free cell in a written PNG."""
 PNG_UNKNOWN = 205
 """Pixel value of an unknown cell in map_saver output (never written by :func:`save_map`)."""
+MAX_MAP_PIXELS = 8192 * 8192
+"""Most pixels (width x height) of a map image :func:`load_map` decodes: 2**26 (67 million), e.g. 8192 x 8192.
+
+That is a 410 m square at 0.05 m/px: twice the side of the largest generated scene (200 m, 4000 x 4000 px) and more
+than a SLAM map of a large building floor. Loading costs about 25 bytes per pixel of a grey image at its peak (an
+8192 x 8192 PNG peaked at 2.2 GB resident), so the largest accepted map still fits a CI machine; a larger image is
+refused before it is decoded instead of ending in a MemoryError or OpenCV's own assertion.
+"""
 
 _REQUIRED_KEYS = ("image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh")
 _YAML_SUFFIXES = frozenset({".yaml", ".yml"})
 _SCENE_MAP_NAME = "map.yaml"
 _STEM_RE = re.compile(r"[A-Za-z0-9_][A-Za-z0-9._-]*")
 _PNG_PARAMS = (cv2.IMWRITE_PNG_COMPRESSION, 9)
+_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+# Netpbm header: magic, then width, height and (not for P1/P4) maxval, separated by whitespace and '#' comments.
+# The comment body is possessive (*+), so the separator has one way to match and the regex stays linear.
+_NETPBM_SEP = rb"(?:\s|#[^\r\n]*+)+"
+_NETPBM_RE = re.compile(rb"P([1-6])" + _NETPBM_SEP + rb"(\d+)" + _NETPBM_SEP + rb"(\d+)(?:" + _NETPBM_SEP + rb"(\d+))?")
+_NETPBM_HEADER_BYTES = 1 << 16  # a longer header (a huge comment) is left to OpenCV and the check after decoding
+_MESSAGE_VALUE_CHARS = 200
+# reprlib stops early on nested or long values, so quoting one costs little however large it is
+_MESSAGE_REPR = reprlib.Repr()
+_MESSAGE_REPR.maxlevel = 3
+_MESSAGE_REPR.maxtuple = _MESSAGE_REPR.maxlist = _MESSAGE_REPR.maxdict = _MESSAGE_REPR.maxset = 6
+_MESSAGE_REPR.maxstring = _MESSAGE_REPR.maxlong = _MESSAGE_REPR.maxother = _MESSAGE_VALUE_CHARS
 
 
 @dataclass(frozen=True, eq=False)
@@ -184,8 +212,9 @@ def load_map(path: str | os.PathLike[str], *, unknown_as: Literal["free", "occup
         The map; ``grid`` is ``(H, W)`` for an image ``W`` pixels wide and ``H`` high, row 0 = image top row.
 
     Raises:
-        MapFormatError: The path, YAML or image is missing or unreadable, a required key is missing, or a value
-            (resolution, origin, negate, thresholds, mode) is invalid. The message names the path/key and the fix.
+        MapFormatError: The path, YAML or image is missing or unreadable, a required key is missing, a value
+            (resolution, origin, negate, thresholds, mode) is invalid, the YAML uses aliases, or the image has more
+            than :data:`MAX_MAP_PIXELS` pixels. The message names the path/key and the fix.
     """
     if unknown_as not in ("free", "occupied"):
         raise MapFormatError(f"unknown_as must be 'free' or 'occupied', got {unknown_as!r}")
@@ -301,13 +330,18 @@ def _load_yaml_map(yaml_path: Path, unknown_as: str) -> OccupancyMap:
     except (OSError, UnicodeDecodeError) as exc:
         raise MapFormatError(f"cannot read map YAML {yaml_path} ({exc}); check the path and permissions") from exc
     try:
-        doc = yaml.safe_load(text)
+        doc = yaml.load(text, Loader=_NoAliasLoader)  # SafeLoader that also refuses aliases
+    except _AliasRefused as exc:
+        raise MapFormatError(
+            f"map YAML {yaml_path} uses the alias *{_shown_text(exc.anchor)} at line {exc.line}; aliases are refused "
+            "(a map_server YAML needs none, and nested ones expand exponentially): write the value out"
+        ) from None
     except yaml.YAMLError as exc:
         where = ""
         mark = getattr(exc, "problem_mark", None)
         if mark is not None:
             where = f" at line {mark.line + 1}, column {mark.column + 1}"
-        problem = getattr(exc, "problem", None) or type(exc).__name__
+        problem = _shown_text(getattr(exc, "problem", None) or type(exc).__name__)
         raise MapFormatError(f"map YAML {yaml_path} cannot be parsed{where}: {problem}; fix the YAML syntax") from exc
     if not isinstance(doc, dict):
         raise MapFormatError(
@@ -326,7 +360,9 @@ def _load_yaml_map(yaml_path: Path, unknown_as: str) -> OccupancyMap:
     if isinstance(image_value, int) and not isinstance(image_value, bool):
         image_value = str(image_value)
     if not isinstance(image_value, str) or not image_value.strip():
-        raise MapFormatError(f"{ctx}: 'image' must be a non-empty file name, got {image_value!r}; name the PGM/PNG")
+        raise MapFormatError(
+            f"{ctx}: 'image' must be a non-empty file name, got {_shown(image_value)}; name the PGM/PNG"
+        )
     image_path = Path(image_value)
     if not image_path.is_absolute():
         image_path = yaml_path.parent / image_path
@@ -347,7 +383,7 @@ def _load_yaml_map(yaml_path: Path, unknown_as: str) -> OccupancyMap:
     elif isinstance(mode_value, str) and mode_value.strip().lower() in MAP_MODES:
         mode = mode_value.strip().lower()
     else:
-        raise MapFormatError(f"{ctx}: unknown mode {mode_value!r}; use one of {', '.join(MAP_MODES)} or omit it")
+        raise MapFormatError(f"{ctx}: unknown mode {_shown(mode_value)}; use one of {', '.join(MAP_MODES)} or omit it")
 
     if not image_path.is_file():
         raise MapFormatError(
@@ -377,14 +413,26 @@ def _read_image(path: Path, *, context: str) -> tuple[np.ndarray, np.ndarray | N
         ``(H, W)`` mean shade of the colour channels only.
     """
     try:
-        data = path.read_bytes()
+        with open(path, "rb") as fh:
+            head = fh.read(_NETPBM_HEADER_BYTES)
+            size = _header_size(head)
+            if size is not None:  # refused before the rest of a (possibly huge) file is even read
+                _check_pixels(*size, context)
+            data = head + fh.read()
     except OSError as exc:
         raise MapFormatError(f"cannot read {context} ({exc.strerror or exc}); check the path and permissions") from exc
-    img = cv2.imdecode(np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED) if data else None
+    try:
+        img = cv2.imdecode(np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED) if data else None
+    except cv2.error as exc:  # OpenCV's own refusals, e.g. a header above its 2**30-pixel limit
+        raise MapFormatError(
+            f"{context} cannot be decoded by OpenCV ({_shown_text(str(exc).strip().splitlines()[-1])}); re-export it "
+            "as an 8-bit PGM or PNG"
+        ) from None
     if img is None or img.size == 0:
         raise MapFormatError(
             f"{context} is corrupt or not an image OpenCV can read; re-export it as an 8-bit PGM or PNG"
         )
+    _check_pixels(img.shape[1], img.shape[0], context)  # formats whose header is not read above
     if img.dtype == np.uint8:
         maxval = 255.0
     elif img.dtype == np.uint16:
@@ -419,30 +467,37 @@ def _read_image(path: Path, *, context: str) -> tuple[np.ndarray, np.ndarray | N
     return trinary_mean, np.clip(alpha / maxval, 0.0, 1.0), color_mean
 
 
+def _header_size(head: bytes) -> tuple[int, int] | None:
+    """``(width, height)`` in pixels from the first bytes of a PNG (IHDR) or netpbm (P1-P6) file, else ``None``."""
+    if head.startswith(_PNG_SIGNATURE) and head[12:16] == b"IHDR" and len(head) >= 24:
+        width, height = struct.unpack(">II", head[16:24])
+        return int(width), int(height)
+    match = _NETPBM_RE.match(head)
+    if match is None:
+        return None
+    return int(match.group(2)), int(match.group(3))
+
+
+def _check_pixels(width: int, height: int, context: str) -> None:
+    """Refuses an image of more than :data:`MAX_MAP_PIXELS` pixels (``width``, ``height`` in pixels)."""
+    if width * height > MAX_MAP_PIXELS:
+        side = math.isqrt(MAX_MAP_PIXELS)
+        raise MapFormatError(
+            f"{context} is {width} x {height} px, more than the {MAX_MAP_PIXELS} pixels ({side} x {side}, "
+            "MAX_MAP_PIXELS) that scenebench loads; crop the map or downsample it (e.g. to 0.1 m/px) first"
+        )
+
+
 def _netpbm_maxval(data: bytes) -> int | None:
     """The maxval of a PGM/PPM header (P2, P3, P5, P6), or ``None`` for other formats or a malformed header.
 
     OpenCV returns netpbm samples unscaled, while map_server (ImageMagick) scales them by maxval.
     """
-    if len(data) < 3 or data[0:1] != b"P" or data[1:2] not in (b"2", b"3", b"5", b"6"):
+    match = _NETPBM_RE.match(data, 0, _NETPBM_HEADER_BYTES)
+    if match is None or match.group(1) not in (b"2", b"3", b"5", b"6") or match.group(4) is None:
         return None
-    tokens: list[bytes] = []
-    i, n = 2, len(data)
-    while len(tokens) < 3 and i < n:
-        ch = data[i : i + 1]
-        if ch == b"#":
-            while i < n and data[i : i + 1] not in (b"\n", b"\r"):
-                i += 1
-        elif ch.isspace():
-            i += 1
-        else:
-            start = i
-            while i < n and not data[i : i + 1].isspace() and data[i : i + 1] != b"#":
-                i += 1
-            tokens.append(data[start:i])
-    if len(tokens) < 3 or not tokens[2].isdigit() or int(tokens[2]) <= 0:
-        return None
-    return int(tokens[2])
+    maxval = int(match.group(4))
+    return maxval if maxval > 0 else None
 
 
 def _classify(
@@ -479,6 +534,33 @@ def _classify(
     return grid, (unknown if unknown.any() else None)
 
 
+class _AliasRefused(yaml.YAMLError):
+    def __init__(self, anchor: str, line: int) -> None:
+        super().__init__(f"alias *{anchor} at line {line}")
+        self.anchor, self.line = anchor, line
+
+
+class _NoAliasLoader(yaml.SafeLoader):
+    """PyYAML's SafeLoader that stops at the first alias (``*name``) before it is expanded."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise _AliasRefused(str(event.anchor), event.start_mark.line + 1)
+        return super().compose_node(parent, index)
+
+
+def _shown(value: Any) -> str:
+    """``repr`` of a value read from a file, cut to about 200 characters (a message stays one readable line)."""
+    return _shown_text(_MESSAGE_REPR.repr(value))
+
+
+def _shown_text(text: str) -> str:
+    if len(text) <= _MESSAGE_VALUE_CHARS:
+        return text
+    return f"{text[:_MESSAGE_VALUE_CHARS]}... ({len(text)} characters)"
+
+
 def _check_binary(arr: np.ndarray, what: str) -> None:
     if arr.dtype == np.bool_:
         return
@@ -506,21 +588,21 @@ def _finite_float(value: Any, key: str, ctx: str) -> float:
         except ValueError:
             number = None
     if number is None or not math.isfinite(number):
-        raise MapFormatError(f"{ctx}: '{key}' must be a finite number, got {value!r}; write e.g. {key}: 0.05")
+        raise MapFormatError(f"{ctx}: '{key}' must be a finite number, got {_shown(value)}; write e.g. {key}: 0.05")
     return number
 
 
 def _positive_float(value: Any, key: str, ctx: str) -> float:
     number = _finite_float(value, key, ctx)
     if number <= 0.0:
-        raise MapFormatError(f"{ctx}: '{key}' must be > 0 (metres per pixel), got {value!r}; the default is 0.05")
+        raise MapFormatError(f"{ctx}: '{key}' must be > 0 (metres per pixel), got {_shown(value)}; the default is 0.05")
     return number
 
 
 def _origin_tuple(value: Any, ctx: str) -> tuple[float, float, float]:
     if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 3:
         raise MapFormatError(
-            f"{ctx}: 'origin' must be 3 numbers [x, y, yaw] (metres, metres, radians), got {value!r}; "
+            f"{ctx}: 'origin' must be 3 numbers [x, y, yaw] (metres, metres, radians), got {_shown(value)}; "
             "write e.g. origin: [0.0, 0.0, 0.0]"
         )
     x, y, yaw = (_finite_float(v, "origin", ctx) for v in value)
@@ -534,7 +616,9 @@ def _parse_negate(value: Any, ctx: str) -> bool:
         return bool(value)
     if isinstance(value, str) and value.strip().lower() in ("0", "1", "true", "false"):
         return value.strip().lower() in ("1", "true")
-    raise MapFormatError(f"{ctx}: 'negate' must be 0 or 1, got {value!r}; use negate: 0 unless white means occupied")
+    raise MapFormatError(
+        f"{ctx}: 'negate' must be 0 or 1, got {_shown(value)}; use negate: 0 unless white means occupied"
+    )
 
 
 def _yaml_float(value: float) -> str:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -242,9 +243,21 @@ def scene_from_json(text: str, source: str = "scene.json") -> Scene:
     """Parses :func:`scene_to_json` output.
 
     Raises:
-        SceneFormatError: corrupt JSON, a missing or ill-typed field (named, e.g. ``obstacles[3].radius``),
-            or a ``content_hash`` that does not match the content.
+        SceneFormatError: corrupt JSON, JSON nested deeper than Python's recursion limit, a missing or ill-typed
+            field (named, e.g. ``obstacles[3].radius``), or a ``content_hash`` that does not match the content.
     """
+    try:
+        return _scene_from_json(text, source)
+    except RecursionError:
+        # json.loads, and the freezing, hashing and repr of what it returns, recurse once per nesting level; a
+        # scene.json nests a handful of levels, so this is a hostile or broken file, not a scene.
+        raise SceneFormatError(
+            f"{source} nests its JSON too deeply (past Python's recursion limit of {sys.getrecursionlimit()}); a "
+            "scene.json nests a few levels: regenerate it with `scenebench generate`"
+        ) from None
+
+
+def _scene_from_json(text: str, source: str) -> Scene:
     try:
         data = json.loads(text)
     except json.JSONDecodeError as err:

@@ -410,7 +410,7 @@ def load_suite(name_or_path: str | os.PathLike[str], root: str | os.PathLike[str
             SceneSpec(s["id"], s["family"], s["overrides"], int(s["seed"]), s.get("split")) for s in info["scenes"]
         )
         info["suite_hash"]
-    except (json.JSONDecodeError, KeyError, TypeError, ValueError) as err:
+    except (json.JSONDecodeError, KeyError, TypeError, ValueError, RecursionError) as err:
         raise SuiteError(f"{str(info_path)!r} is corrupt ({type(err).__name__}: {err}); rebuild the suite") from None
     return Suite(str(info["name"]), path, info, tuple(SuiteScene(s, path / "scenes" / s.id) for s in specs))
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import json
 import math
 import os
@@ -15,7 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from benchmark.results import COLUMNS, read_journal
+from benchmark.results import COLUMNS, JOURNAL, append_row, read_journal
 from benchmark.runner import RunConfig, RunError, run
 from scenebench_cli import main
 from scenegen.scene import Obstacle, Scene
@@ -207,3 +208,23 @@ def test_bad_run_arguments_are_one_line_errors(room_suite: Path, tmp_path: Path,
         code = main(["run", "--suite", str(room_suite), "--policy", POLICY, "--out", str(tmp_path / "x"), *argv])
         err = capsys.readouterr().err.strip().splitlines()
         assert code == 2 and len(err) == 1 and err[0].startswith("scenebench: error:")
+
+
+def _row(episode: int) -> dict:
+    return {**dict.fromkeys(COLUMNS, 0.0), "suite": "s", "scene": "a", "episode": episode, "outcome": "timeout"}
+
+
+def test_a_torn_last_journal_line_does_not_swallow_the_next_row(tmp_path: Path) -> None:
+    append_row(tmp_path, _row(0))
+    with open(tmp_path / JOURNAL, "ab") as fh:
+        fh.write(b'{"suite": "s", "scene": "a", "epis')  # the end of a killed run, or of a disk that filled up
+    append_row(tmp_path, _row(1))
+    assert [r["episode"] for r in read_journal(tmp_path)] == [0, 1]
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="needs /dev/full, a device whose writes fail with ENOSPC")
+def test_a_full_disk_error_names_the_journal(tmp_path: Path) -> None:
+    (tmp_path / JOURNAL).symlink_to("/dev/full")
+    with pytest.raises(OSError) as info:
+        append_row(tmp_path, _row(0))
+    assert info.value.errno == errno.ENOSPC and info.value.filename == str(tmp_path / JOURNAL)
