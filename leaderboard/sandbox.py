@@ -702,6 +702,8 @@ class SandboxedPolicy(PolicyProcess):
         deadline: ``time.monotonic()`` instant by which the whole evaluation must end (a protocol's
             ``max_wall_s`` from its start), or None: every wait for the child ends there, and the child is
             killed with a PolicyFailure that says so, however much of its per-step limit is left.
+        scratch: Folder for the launcher's own files (bubblewrap mode), or None for the system's temporary folder;
+            the leaderboard passes the evaluation's folder, so a killed evaluator leaves nothing elsewhere.
 
     Raises:
         SandboxUnavailable: no isolation here and ``trusted_code`` is False.
@@ -709,9 +711,11 @@ class SandboxedPolicy(PolicyProcess):
 
     def __init__(self, spec: str, workdir: Path, limits: SandboxLimits | None = None, step_timeout: float = 1.0,
                  start_timeout: float = 60.0, hide: tuple[str, ...] = (), trusted_code: bool = False,
-                 hide_episodes: bool = False, deadline: float | None = None) -> None:  # fmt: skip
+                 hide_episodes: bool = False, deadline: float | None = None,
+                 scratch: Path | None = None) -> None:  # fmt: skip
         self.hide_episodes = hide_episodes
         self.deadline = deadline
+        self.scratch = scratch
         self.workdir = Path(workdir)
         self.hide = tuple(hide)
         self.limits = limits or SandboxLimits()
@@ -729,7 +733,7 @@ class SandboxedPolicy(PolicyProcess):
         if self.isolation != "bwrap":
             return super()._process(target, args)
         if self._launch_dir is None:
-            self._launch_dir = Path(tempfile.mkdtemp(prefix="scenebench-launch-"))
+            self._launch_dir = Path(tempfile.mkdtemp(prefix="scenebench-launch-", dir=self.scratch))
         config = _launcher_config(self.workdir, self.uid, self.hide, self.limits)
         return _launcher_process(target, args, self._launch_dir, config)
 
@@ -817,7 +821,7 @@ def probe_sandbox(workdir: Path, limits: SandboxLimits | None = None, hide: tupl
     ctx = multiprocessing.get_context("spawn")
     parent, child = ctx.Pipe()
     args = (child, str(workdir), _shared_uid_limits(limits, uid), uid, tuple(hide), mode)
-    with tempfile.TemporaryDirectory(prefix="scenebench-launch-") as launch:
+    with tempfile.TemporaryDirectory(prefix="scenebench-launch-", dir=workdir.parent) as launch:
         if mode == "bwrap":
             config = _launcher_config(workdir, uid, tuple(hide), limits)
             proc = _launcher_process(_probe_main, args, Path(launch), config)

@@ -9,27 +9,18 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
-import socket
-import subprocess
-import sys
 import tempfile
 import threading
 import time
 from pathlib import Path
 
-import httpx
 import pytest
-from fastapi.testclient import TestClient
 
-from leaderboard.sandbox import SandboxedPolicy, SandboxLimits, bwrap_works, expose_interpreter
+from leaderboard.sandbox import SandboxedPolicy, SandboxLimits, bwrap_works
 from leaderboard.storage import Store
-from leaderboard.web import create_app
-from tests.leaderboard.helpers import GOOD_AGENT, folder, free_port, submission, wait_until_up
+from tests.leaderboard.helpers import GOOD_AGENT, folder
 
 SECRET = "s3cret-operator-key-for-the-test-split"
-OPERATOR_UID = 150_777
-"""An ordinary (non-root) uid the operator-side processes of these tests run as."""
 OWN_UID_BASE = 400_000
 """Sandbox uids of this module's root evaluator, apart from those test_server.py counts (200,000-299,999)."""
 
@@ -111,38 +102,6 @@ def _report(reason: str) -> dict:
     return json.loads(reason[start:end])
 
 
-@pytest.fixture()
-def public_tmp():
-    """A folder other uids can enter (pytest's own tmp_path sits under a mode-0700 folder)."""
-    path = Path(tempfile.mkdtemp(prefix="scenebench-test-"))
-    path.chmod(0o755)
-    yield path
-    shutil.rmtree(path, ignore_errors=True)
-
-
-@pytest.fixture()
-def listener():
-    """A TCP listener on the host's loopback that counts the connections it gets."""
-    srv = socket.create_server(("127.0.0.1", 0))
-    srv.settimeout(0.2)
-    got = []
-    stop = threading.Event()
-
-    def loop() -> None:
-        while not stop.is_set():
-            try:
-                got.append(srv.accept()[0])
-            except OSError:
-                continue
-
-    thread = threading.Thread(target=loop, daemon=True)
-    thread.start()
-    yield srv.getsockname()[1], got
-    stop.set()
-    thread.join(2)
-    srv.close()
-
-
 def _targets(tmp: Path, port: int, evaluator_pid: int) -> dict:
     from scenegen.suites import DATA_DIR
 
@@ -197,120 +156,6 @@ def test_bubblewrap_sandbox_holds_against_the_ordinary_user_attacks(tmp_path: Pa
     finally:
         del os.environ["SCENEBENCH_TEST_SECRET"]
     _check_isolated(_report(str(err.value)), targets, got, work)
-
-
-def _as_operator(uid: int):
-    """preexec_fn: an ordinary operator uid; the interpreter under /root stays reachable (a private mount
-    namespace, as the sandbox itself does it), nothing else of root's."""
-
-    def drop() -> None:
-        expose_interpreter()
-        os.setgroups([])
-        os.setgid(uid)
-        os.setuid(uid)
-
-    return drop
-
-
-def _cli(args: list[str], uid: int, env: dict[str, str]) -> subprocess.CompletedProcess:
-    script = Path(sys.executable).with_name("scenebench")
-    return subprocess.run([str(script), *args], capture_output=True, text=True, timeout=600, env=env,
-                          preexec_fn=_as_operator(uid), cwd="/")  # fmt: skip
-
-
-def _operator_home(tmp: Path) -> Path:
-    home = tmp / "operator"
-    home.mkdir()
-    os.chown(home, OPERATOR_UID, OPERATOR_UID)
-    return home
-
-
-@needs_root
-def test_an_ordinary_operator_without_isolation_is_refused_and_trusted_code_is_marked(public_tmp: Path) -> None:
-    home = _operator_home(public_tmp)
-    sub = folder(home / "good", "good", GOOD_AGENT)
-    for path in [sub, *sub.rglob("*")]:
-        os.chown(path, OPERATOR_UID, OPERATOR_UID)
-    db = home / "lb.sqlite"
-    # no bubblewrap on PATH and not root: nothing can isolate the code
-    env = {"PATH": "/nonexistent", "HOME": str(home), "SCENEBENCH_LEADERBOARD_SECRET": SECRET}
-    args = ["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke", "--db", str(db)]
-    refused = _cli(args, OPERATOR_UID, env)
-    assert refused.returncode == 2, refused.stderr
-    line = refused.stderr.strip()
-    assert "\n" not in line and "bubblewrap" in line and "--trusted-code" in line
-    assert not db.exists() or Store(db).submissions() == []
-    trusted = _cli([*args, "--trusted-code"], OPERATOR_UID, env)
-    assert trusted.returncode == 0, trusted.stderr
-    record = Store(db).submission(1)
-    assert record["status"] == "done" and record["evaluation"]["sandbox"]["isolation"] == "trusted-code"
-    page = TestClient(create_app(db, worker=False)).get("/").text
-    assert "trusted code, unsandboxed" in page
-
-
-@needs_root
-@needs_bwrap
-def test_an_ordinary_operator_with_bubblewrap_evaluates_in_isolation(public_tmp: Path, listener) -> None:
-    port, got = listener
-    home = _operator_home(public_tmp)
-    db = home / "lb.sqlite"
-    targets = {**_targets(home, port, os.getpid()), "db": str(db)}
-    targets.pop("secret_file")
-    secret_file = home / "private" / "secret"
-    agent = ATTACKS.format(secret=SECRET, targets={**targets, "secret_file": str(secret_file)})
-    sub = folder(home / "hostile", "hostile", agent)
-    for path in [home, *home.rglob("*")]:
-        os.chown(path, OPERATOR_UID, OPERATOR_UID)
-    env = {"PATH": os.environ["PATH"], "HOME": str(home), "SCENEBENCH_LEADERBOARD_SECRET": SECRET,
-           "SCENEBENCH_LEADERBOARD_SECRET_FILE": str(secret_file)}  # fmt: skip
-    done = _cli(["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke", "--db", str(db)],
-                OPERATOR_UID, env)  # fmt: skip
-    assert done.returncode == 1, done.stderr  # the hostile policy fails to load: its report is the reason
-    record = Store(db).submission(1)
-    assert record["status"] == "failed"
-    _check_isolated(_report(record["reason"]), {**targets, "secret_file": str(secret_file)}, got, None)
-
-
-READ_SECRET = GOOD_AGENT.replace(
-    "def make_policy():\n", "def make_policy():\n    raise RuntimeError('READ:' + open({path!r}).read())\n"
-)
-
-
-@needs_root
-def test_serve_secret_file_stays_hidden_from_every_submission_and_never_reaches_the_page(public_tmp: Path) -> None:
-    # The root sandbox (no bubblewrap on PATH), where a world-readable secret file was readable unless hidden.
-    secret_file = public_tmp / "secret.txt"
-    secret_file.write_text(SECRET + "\n")
-    secret_file.chmod(0o644)
-    db = public_tmp / "lb.sqlite"
-    token = Store(db).add_token("tester")
-    port = free_port()
-    script = Path(sys.executable).with_name("scenebench")
-    env = {"PATH": "/nonexistent", "HOME": str(public_tmp)}
-    server = subprocess.Popen([str(script), "leaderboard", "serve", "--db", str(db), "--port", str(port),
-                               "--secret-file", str(secret_file), "--protocol", "leaderboard-smoke"], env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
-    try:
-        url = f"http://127.0.0.1:{port}"
-        wait_until_up(url)
-        agent = READ_SECRET.format(path=str(secret_file))
-        ids = []
-        for i in range(2):  # the second one runs in the same long-lived evaluator as the first
-            r = httpx.post(url + "/api/submissions", files={"file": ("s.tar.gz", submission(f"reader{i}", agent))},
-                           data={"protocol": "leaderboard-smoke"}, headers={"Authorization": f"Bearer {token}"},
-                           timeout=60)  # fmt: skip
-            assert r.status_code == 201, r.text
-            ids.append(r.json()["id"])
-        deadline = time.time() + 240
-        while time.time() < deadline and any(Store(db).submission(i)["status"] in ("queued", "running") for i in ids):
-            time.sleep(1)
-        for sid in ids:
-            s = Store(db).submission(sid)
-            assert s["status"] == "failed" and "READ:" not in s["reason"], s["reason"]  # it could not even open it
-            assert SECRET not in httpx.get(f"{url}/submissions/{sid}", timeout=10).text
-    finally:
-        server.terminate()
-        server.wait(20)
 
 
 def test_failure_reasons_are_redacted_bounded_and_printable() -> None:

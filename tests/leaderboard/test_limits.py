@@ -25,15 +25,6 @@ from leaderboard.worker import Evaluator
 from tests.leaderboard.helpers import GOOD_AGENT, folder
 
 
-@pytest.fixture()
-def public_tmp():
-    """A folder other uids can enter (pytest's own tmp_path sits under a mode-0700 folder)."""
-    path = Path(tempfile.mkdtemp(prefix="scenebench-test-"))
-    path.chmod(0o755)
-    yield path
-    shutil.rmtree(path, ignore_errors=True)
-
-
 def test_an_observation_too_large_for_the_sandbox_is_refused() -> None:
     assert _clean_spec(ObservationSpec("local_map")).name == "local_map"  # the paper's 3 x 60 x 60 passes
     with pytest.raises(PolicyFailure, match="numbers per step") as err:
