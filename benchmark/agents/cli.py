@@ -20,7 +20,7 @@ import typing
 from collections.abc import Sequence
 from pathlib import Path
 
-from benchmark.agents.config import DQNConfig, TD3Config
+from benchmark.agents.config import PRESETS, DQNConfig, TD3Config, preset_config
 
 __all__ = ["main", "register"]
 
@@ -41,13 +41,17 @@ def _add_config_options(parser: argparse.ArgumentParser, cls: type) -> None:
         flag = _SPECIAL.get(field.name, "--" + field.name.replace("_", "-"))
         hint = hints[field.name]
         kind = {int: int, float: float, str: str, bool: _bool, str | None: str}.get(hint, int)  # int | None -> int
-        parser.add_argument(flag, dest=field.name, type=kind, default=None, help=f"default: {field.default!r}")
+        help_ = f"default: {field.default!r}"
+        if field.name == "preset":
+            help_ = (f"starting values ({', '.join(PRESETS['dqn' if cls is DQNConfig else 'td3'])}; default table1, "
+                     "Table I); other options override them")  # fmt: skip
+        parser.add_argument(flag, dest=field.name, type=kind, default=None, help=help_)
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
     cls = DQNConfig if args.algorithm == "dqn" else TD3Config
     values = {f.name: getattr(args, f.name) for f in dataclasses.fields(cls) if getattr(args, f.name) is not None}
-    config = cls(**values)
+    config = preset_config(args.algorithm, values.pop("preset", "table1"), **values)
     start = time.perf_counter()
     if args.algorithm == "dqn":
         from benchmark.agents.dqn import train_dqn

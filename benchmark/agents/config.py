@@ -12,7 +12,9 @@ from typing import Any
 
 from benchmark.errors import BenchmarkError
 
-__all__ = ["AgentConfigError", "DQNConfig", "TD3Config", "config_from_dict", "config_to_dict"]
+__all__ = [
+    "PRESETS", "AgentConfigError", "DQNConfig", "TD3Config", "config_from_dict", "config_to_dict", "preset_config",
+]  # fmt: skip
 
 
 class AgentConfigError(BenchmarkError):
@@ -89,6 +91,14 @@ class DQNConfig:
     """Intra-op CPU threads of torch. A run's bytes depend on the count (same count and CPU type, same bytes), so the
     default of 1 does not change with the machine's core count; on an idle 2-core CPU, 2 trains ~1.3x faster (the
     updates take most of the time and gain 1.35x, ``perf/train.py``)."""
+    num_envs: int = 1
+    """Envs stepped in lock-step, the greedy actions of all in one forward pass (:mod:`benchmark.agents.dqn`); 1 is
+    the single-env loop. A run's bytes depend on the count."""
+    fast_kernels: bool = False
+    """The update's measured speed-ups that change bytes within float32 noise: NHWC after the first convolution,
+    fused Adam, foreach gradient clipping (:func:`benchmark.agents.networks.use_fast_kernels`)."""
+    preset: str = "table1"
+    """Name of the preset the run started from (:data:`PRESETS`); a record only, the fields hold the values."""
 
 
 @dataclass(frozen=True)
@@ -153,9 +163,49 @@ class TD3Config:
     """Torch device."""
     torch_threads: int = 1
     """Intra-op CPU threads of torch (as for DQN; the TD3 updates gain 1.50x from 2 threads)."""
+    preset: str = "table1"
+    """Name of the preset the run started from (:data:`PRESETS`); a record only."""
 
 
 AgentConfig = DQNConfig | TD3Config
+
+PRESETS: dict[str, dict[str, dict[str, Any]]] = {
+    "dqn": {
+        "table1": {},
+        "fast": {
+            "preset": "fast",
+            "num_envs": 8,
+            "fast_kernels": True,
+            "torch_threads": 2,
+            "double_q": True,
+            "n_step": 3,
+            "max_steps": 500,
+            "learning_rate": 2.5e-4,
+            "learning_starts": 5_000,
+            "exploration_fraction": 0.25,
+            "total_steps": 600_000,
+        },
+    },
+    "td3": {"table1": {}},
+}
+"""Named starting points for ``train --preset NAME``: ``table1`` is Table I (the documented baseline, the field
+defaults); ``fast`` trains the local-map DQN in far less wall time: 8 envs in lock-step with batched acting, the
+update's fast kernels and both cores, plus the sample-efficiency settings the field uses (Double DQN, 3-step
+returns), the 500-step T_max and 2.5e-4 learning rate the shipped agent started with, and a shorter epsilon decay.
+Options given next to ``--preset`` override its values."""
+
+
+def preset_config(kind: str, preset: str = "table1", **overrides: Any) -> AgentConfig:
+    """The config of algorithm ``kind`` (``dqn``/``td3``) from preset ``preset`` with ``overrides`` on top.
+
+    Raises:
+        AgentConfigError: an unknown kind or preset (the known ones are named).
+    """
+    if kind not in PRESETS:
+        raise AgentConfigError(f"unknown agent kind {kind!r}; use one of {', '.join(PRESETS)}")
+    if preset not in PRESETS[kind]:
+        raise AgentConfigError(f"{kind} has no preset {preset!r}; its presets: {', '.join(PRESETS[kind])}")
+    return _KINDS[kind](**{**PRESETS[kind][preset], **overrides})
 _KINDS: dict[str, type] = {"dqn": DQNConfig, "td3": TD3Config}
 
 

@@ -11,6 +11,15 @@ the first episode end after each ``checkpoint_every`` steps; ``resume=True`` res
 generators, visit grid and the replay buffer from ``checkpoints/latest.pt`` and ``latest_replay.npz``, and
 continues the curve from that episode (a resumed run starts a fresh episode). SIGTERM or Ctrl-C stops the run
 at the next step and still writes the checkpoint, ``model.pt`` and ``visits.npy``.
+
+**Several environments** (``num_envs`` > 1, the ``fast`` preset): the loop below steps ``num_envs`` envs in
+lock-step. Each round draws every env's epsilon-greedy choice from the one generator (in env order), evaluates the
+greedy ones in one batched forward pass (the Q network's cost per observation falls ~5x from batch 1 to 8), then
+runs the single-env body for env 0, 1, ... in turn: step, n-step queue, update when due, episode end. With one env
+this is exactly the single-env loop (same draws, same bytes as before the vector path existed); with N, env ``i``
+is seeded ``seed + ENV_SEED_STRIDE * i``, so a run is byte-reproducible for a given (seed, num_envs, torch_threads).
+``fast_kernels`` adds the update's measured speed-ups (NHWC after the first convolution, fused Adam, foreach
+clipping): equal to float32 noise, not bit-equal, hence opt-in.
 """
 
 from __future__ import annotations
@@ -23,7 +32,7 @@ import torch
 import torch.nn.functional as F
 from tqdm import tqdm
 
-from benchmark.agents.config import DQNConfig
+from benchmark.agents.config import AgentConfigError, DQNConfig
 from benchmark.agents.curriculum import Curriculum
 from benchmark.agents.folder import (
     Curve,
@@ -34,13 +43,17 @@ from benchmark.agents.folder import (
     set_learning_rate,
     stop_on_sigterm,
 )
-from benchmark.agents.networks import DQNNetwork, batch_to_tensors, init_parameters, to_tensor
+from benchmark.agents.networks import DQNNetwork, batch_to_tensors, init_parameters, to_tensor, use_fast_kernels
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import NavEnv, RewardConfig
 from scenegen.curriculum import load_curriculum
 
-__all__ = ["train_dqn"]
+__all__ = ["ENV_SEED_STRIDE", "env_seed", "stack_observations", "train_dqn"]
+
+ENV_SEED_STRIDE = 1_000_003
+"""Seed distance between the envs of one run (env ``i`` is seeded ``seed + ENV_SEED_STRIDE * i``; env 0 keeps
+the run's seed, so one env is the single-env loop)."""
 
 
 def linear_schedule(start: float, end: float, duration: float, t: int) -> float:
@@ -49,11 +62,51 @@ def linear_schedule(start: float, end: float, duration: float, t: int) -> float:
     return max(slope * t + start, end) if end <= start else min(slope * t + start, end)
 
 
+def td_update(q_network: DQNNetwork, target_network: DQNNetwork, optimizer: torch.optim.Optimizer,
+              buffer: ReplayBuffer, rng: np.random.Generator, config: DQNConfig,
+              device: torch.device) -> float:  # fmt: skip
+    """One TD update on a minibatch of ``config.batch_size`` drawn with ``rng``; returns the loss (Huber)."""
+    b_obs, actions, rewards, discounts, b_next = batch_to_tensors(buffer.sample(config.batch_size, rng), device)
+    with torch.no_grad():
+        next_q = target_network(b_next)
+        if config.double_q:
+            best = q_network(b_next).argmax(dim=1, keepdim=True)
+            next_value = next_q.gather(1, best).squeeze(1)
+        else:
+            next_value = next_q.max(dim=1).values
+        td_target = rewards + discounts * next_value
+    q_value = q_network(b_obs).gather(1, actions[:, None]).squeeze(1)
+    loss = F.smooth_l1_loss(q_value, td_target)
+    optimizer.zero_grad()
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(q_network.parameters(), config.max_grad_norm,
+                                   foreach=True if config.fast_kernels else None)  # fmt: skip
+    optimizer.step()
+    return loss.item()
+
+
+def env_seed(seed: int, index: int) -> int:
+    """The seed of env ``index`` of a run seeded ``seed`` (module docstring)."""
+    return seed + ENV_SEED_STRIDE * index
+
+
+def stack_observations(observations: list[object]) -> object:
+    """N observations -> one batch: arrays stacked to (N, ...), dicts of arrays to dicts of (N, ...)."""
+    first = observations[0]
+    if isinstance(first, dict):
+        return {k: np.stack([o[k] for o in observations]) for k in first}  # type: ignore[index]
+    return np.stack(observations)
+
+
 def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress: bool = True) -> Path:
     """Trains a DQN agent into the folder ``out`` and returns it (layout: :mod:`benchmark.agents`)."""
     out = Path(out)
+    if not (isinstance(config.num_envs, int) and config.num_envs >= 1):
+        raise AgentConfigError(f"--num-envs {config.num_envs!r} must be an integer >= 1")
     if config.curriculum:  # a bad curriculum is refused before the agent folder exists (it would block the rerun)
         load_curriculum(config.curriculum)
+        if config.num_envs != 1:
+            raise AgentConfigError(f"--curriculum trains one env; got --num-envs {config.num_envs} (use 1)")
     resuming = prepare_folder(out, config, resume)
     torch.set_num_threads(config.torch_threads)
     device = torch.device(config.device)
@@ -62,17 +115,22 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
 
     rewards = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision)
 
-    def make_env(suite: str, scene: str) -> NavEnv:
+    def make_env(suite: str, scene: str, index: int = 0) -> NavEnv:
         return NavEnv(suite, scene, observation=config.observation, action="dqn", max_steps=config.max_steps,
-                      seed=config.seed, reward=rewards)  # fmt: skip
+                      seed=env_seed(config.seed, index), reward=rewards)  # fmt: skip
 
-    env = make_env(config.suite, config.scene)
+    envs = [make_env(config.suite, config.scene, i) for i in range(config.num_envs)]
+    env = envs[0]
     curriculum = Curriculum(config, out, make_env, rng) if config.curriculum else None
     train_key = (env.suite.name, env.suite_scene.id)
     q_network = init_parameters(DQNNetwork(config.observation, env.observation_space), generator).to(device)
     target_network = DQNNetwork(config.observation, env.observation_space).to(device)
     target_network.load_state_dict(q_network.state_dict())
-    optimizer = torch.optim.Adam(q_network.parameters(), lr=config.learning_rate)
+    fast = {"fused": True} if config.fast_kernels else {}
+    if config.fast_kernels:
+        use_fast_kernels(q_network)
+        use_fast_kernels(target_network)
+    optimizer = torch.optim.Adam(q_network.parameters(), lr=config.learning_rate, **fast)
     # The step budget bounds the buffer: transitions never outnumber steps.
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), env.observation_space, (), np.int64)
@@ -84,9 +142,12 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
         q_network.load_state_dict(state["q"])
         target_network.load_state_dict(state["target"])
         optimizer.load_state_dict(state["optimizer"])
+        for group in optimizer.param_groups:
+            group.update(fast)  # a loaded state sets `fused` back to its default
         set_learning_rate(optimizer, config.learning_rate)
         rng.bit_generator.state = state["rng"]
-        env.np_random.bit_generator.state = state["env_rng"]
+        for e, env_rng in zip(envs, state.get("env_rngs", [state["env_rng"]]), strict=False):
+            e.np_random.bit_generator.state = env_rng
         visits.counts[:] = np.asarray(state["visits"])  # a tensor (a numpy array in older checkpoints)
         outcomes.extend(state["outcomes"])
         global_step, episode = state["global_step"], state["episode"]
@@ -99,7 +160,8 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
             "target": target_network.state_dict(),
             "optimizer": optimizer.state_dict(),
             "rng": rng.bit_generator.state,
-            "env_rng": env.np_random.bit_generator.state,
+            "env_rng": envs[0].np_random.bit_generator.state,
+            "env_rngs": [e.np_random.bit_generator.state for e in envs],
             "visits": torch.from_numpy(visits.counts.copy()),
             "outcomes": list(outcomes),
             "global_step": global_step,
@@ -116,89 +178,84 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
 
     bar = tqdm(total=budget if config.episodes is None else config.episodes, disable=not progress, mininterval=2.0)
     bar.update(global_step if config.episodes is None else episode)
-    obs, _ = env.reset(seed=None if resuming else config.seed)
-    pending: collections.deque[tuple[object, int, float]] = collections.deque()
-    episode_return, episode_steps, losses = 0.0, 0, []
+    observations = [e.reset(seed=None if resuming else env_seed(config.seed, i))[0] for i, e in enumerate(envs)]
+    pending: list[collections.deque[tuple[object, int, float]]] = [collections.deque() for _ in envs]
+    returns, lengths, losses = [0.0] * len(envs), [0] * len(envs), []
     next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
     with stop_on_sigterm():
         while not done() and not interrupted(bar):
-            # Epsilon-greedy action, epsilon decaying linearly over exploration_fraction of the budget.
-            epsilon = linear_schedule(
-                config.start_epsilon, config.end_epsilon, config.exploration_fraction * budget, global_step
-            )
-            if rng.random() < epsilon:
-                action = int(rng.integers(env.action_space.n))
-            else:
+            # Epsilon-greedy actions of every env, epsilon decaying linearly over exploration_fraction of the
+            # budget: the draws in env order, then one forward pass for the envs that act greedily.
+            epsilons = [
+                linear_schedule(config.start_epsilon, config.end_epsilon, config.exploration_fraction * budget,
+                                global_step + i)
+                for i in range(len(envs))
+            ]  # fmt: skip
+            actions: list[int | None] = []
+            for i in range(len(envs)):
+                actions.append(int(rng.integers(env.action_space.n)) if rng.random() < epsilons[i] else None)
+            greedy = [i for i, a in enumerate(actions) if a is None]
+            if greedy:
                 with torch.no_grad():
-                    obs_t = to_tensor(obs, device)
-                    obs_t = {k: v[None] for k, v in obs_t.items()} if isinstance(obs_t, dict) else obs_t[None]
-                    action = int(q_network(obs_t).argmax(dim=1).item())
+                    batch = to_tensor(stack_observations([observations[i] for i in greedy]), device)
+                    best = q_network(batch).argmax(dim=1).tolist()
+                for i, a in zip(greedy, best, strict=True):
+                    actions[i] = int(a)
 
-            next_obs, reward, terminated, truncated, info = env.step(action)
-            global_step += 1
-            episode_steps += 1
-            episode_return += reward
-            if (env.suite.name, env.suite_scene.id) == train_key:  # a curriculum visits other scenes too
-                visits.add(*info["pose"][:2])
-            if config.episodes is None:
-                bar.update(1)
-
-            # n-step returns: a transition leaves the queue once n rewards are known, or at the episode's end
-            # (bootstrapping from the final observation on a timeout, not on success or collision).
-            pending.append((obs, action, reward))
-            while len(pending) == config.n_step or (pending and (terminated or truncated)):
-                ret = sum(r * config.gamma**i for i, (_, _, r) in enumerate(pending))
-                discount = 0.0 if terminated else config.gamma ** len(pending)
-                first_obs, first_action, _ = pending.popleft()
-                buffer.add(first_obs, first_action, ret, discount, next_obs)
-            obs = next_obs
-
-            # One TD update every train_frequency steps once learning has started.
-            if global_step > config.learning_starts and global_step % config.train_frequency == 0:
-                b_obs, actions, rewards, discounts, b_next = batch_to_tensors(
-                    buffer.sample(config.batch_size, rng), device
-                )
-                with torch.no_grad():
-                    next_q = target_network(b_next)
-                    if config.double_q:
-                        best = q_network(b_next).argmax(dim=1, keepdim=True)
-                        next_value = next_q.gather(1, best).squeeze(1)
-                    else:
-                        next_value = next_q.max(dim=1).values
-                    td_target = rewards + discounts * next_value
-                q_value = q_network(b_obs).gather(1, actions[:, None]).squeeze(1)
-                loss = F.smooth_l1_loss(q_value, td_target)
-                optimizer.zero_grad()
-                loss.backward()
-                torch.nn.utils.clip_grad_norm_(q_network.parameters(), config.max_grad_norm)
-                optimizer.step()
-                losses.append(loss.item())
-            if global_step % config.target_update_every == 0:
-                target_network.load_state_dict(q_network.state_dict())
-
-            if terminated or truncated:
-                outcomes.append(info["outcome"] == "success")
-                sr = sum(outcomes) / len(outcomes)
-                curve.write_episode(episode, episode_steps, global_step, episode_return, info["outcome"], sr, epsilon,
-                                    losses)  # fmt: skip
-                episode += 1
-                if config.episodes is not None:
+            for i, env in enumerate(envs):
+                if done():
+                    break
+                obs, action, epsilon = observations[i], actions[i], epsilons[i]
+                next_obs, reward, terminated, truncated, info = env.step(action)
+                global_step += 1
+                lengths[i] += 1
+                returns[i] += reward
+                if (env.suite.name, env.suite_scene.id) == train_key:  # a curriculum visits other scenes too
+                    visits.add(*info["pose"][:2])
+                if config.episodes is None:
                     bar.update(1)
-                bar.set_postfix(episode=episode, sr=f"{sr:.2f}", eps=f"{epsilon:.2f}")
-                if curriculum is not None:
-                    env = curriculum.next_env(episode, info["outcome"] == "success", env)
-                obs, _ = env.reset()
-                episode_return, episode_steps, losses = 0.0, 0, []
-                if global_step >= next_checkpoint:
-                    checkpoint()
-                    next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
+
+                # n-step returns: a transition leaves the queue once n rewards are known, or at the episode's end
+                # (bootstrapping from the final observation on a timeout, not on success or collision).
+                queue = pending[i]
+                queue.append((obs, action, reward))
+                while len(queue) == config.n_step or (queue and (terminated or truncated)):
+                    ret = sum(r * config.gamma**k for k, (_, _, r) in enumerate(queue))
+                    discount = 0.0 if terminated else config.gamma ** len(queue)
+                    first_obs, first_action, _ = queue.popleft()
+                    buffer.add(first_obs, first_action, ret, discount, next_obs)
+                observations[i] = next_obs
+
+                # One TD update every train_frequency steps once learning has started.
+                if global_step > config.learning_starts and global_step % config.train_frequency == 0:
+                    losses.append(td_update(q_network, target_network, optimizer, buffer, rng, config, device))
+                if global_step % config.target_update_every == 0:
+                    target_network.load_state_dict(q_network.state_dict())
+
+                if terminated or truncated:
+                    outcomes.append(info["outcome"] == "success")
+                    sr = sum(outcomes) / len(outcomes)
+                    curve.write_episode(episode, lengths[i], global_step, returns[i], info["outcome"], sr, epsilon,
+                                        losses)  # fmt: skip
+                    episode += 1
+                    if config.episodes is not None:
+                        bar.update(1)
+                    bar.set_postfix(episode=episode, sr=f"{sr:.2f}", eps=f"{epsilon:.2f}")
+                    if curriculum is not None:
+                        env = envs[i] = curriculum.next_env(episode, info["outcome"] == "success", env)
+                    observations[i], _ = env.reset()
+                    returns[i], lengths[i], losses = 0.0, 0, []
+                    if global_step >= next_checkpoint:
+                        checkpoint()
+                        next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
 
     checkpoint()
     save_torch({"q": q_network.state_dict()}, out / "model.pt")
     visits.save(out / "visits.npy")
     curve.close()
     bar.close()
-    env.close()
+    for e in envs:
+        e.close()
     if curriculum is not None:
         curriculum.close()
     return out

@@ -36,12 +36,14 @@ from benchmark.observations import local_map_action
 
 __all__ = [
     "APRec",
+    "ChannelsLastReLU",
     "DQNNetwork",
     "Encoder",
     "TD3Actor",
     "TD3Critic",
     "init_parameters",
     "to_tensor",
+    "use_fast_kernels",
 ]
 
 HIDDEN = 256
@@ -92,6 +94,26 @@ def map_trunk(channels: int) -> nn.Sequential:
         nn.AdaptiveMaxPool2d(4),
         nn.Flatten(),
     )
+
+
+class ChannelsLastReLU(nn.Module):
+    """ReLU on a channels-last (NHWC) copy of the first convolution's output. oneDNN then runs the later
+    convolutions NHWC and the max-pool's NHWC kernel is vectorised over channels: an update on a 64-map batch
+    costs ~1.12x less (``perf/train.py``), equal to float32 noise (not bit-equal). Parameterless, so the
+    state_dict of a trunk that holds it is the plain trunk's."""
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.relu(x.contiguous(memory_format=torch.channels_last))
+
+
+def use_fast_kernels(module: nn.Module) -> nn.Module:
+    """Swaps the ReLU after the first convolution of every map trunk in ``module`` for :class:`ChannelsLastReLU`
+    (in place; weights and state_dict keys unchanged); returns ``module``."""
+    for layer in module.modules():
+        if (isinstance(layer, nn.Sequential) and len(layer) > 1 and isinstance(layer[0], nn.Conv2d)
+                and isinstance(layer[1], nn.ReLU)):  # fmt: skip
+            layer[1] = ChannelsLastReLU()
+    return module
 
 
 class APRec(nn.Module):
