@@ -163,6 +163,10 @@ class TD3Config:
     """Torch device."""
     torch_threads: int = 1
     """Intra-op CPU threads of torch (as for DQN; the TD3 updates gain 1.50x from 2 threads)."""
+    num_envs: int = 1
+    """Envs stepped in lock-step, the actor's actions of all in one forward pass; 1 is the single-env loop."""
+    fast_kernels: bool = False
+    """As for DQN: NHWC after the first convolution of every network and fused Adam (float32 noise, not bytes)."""
     preset: str = "table1"
     """Name of the preset the run started from (:data:`PRESETS`); a record only."""
 

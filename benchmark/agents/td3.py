@@ -8,7 +8,10 @@ Twin critics on (M, M_a) (the paper's fused action map) for ``local_map``, clipp
 target policy smoothing, delayed actor and soft target updates. Exploration is Gaussian noise on the actor's
 action whose std decays linearly from ``start_noise`` to ``end_noise`` (fractions of each action's half range:
 0.125 m/s for v, 1 rad/s for w), preceded by ``learning_starts`` uniform random actions. Training uses the env's
-random episodes. Randomness, checkpoints and ``resume`` as in :mod:`benchmark.agents.dqn`.
+random episodes. Randomness, checkpoints and ``resume`` as in :mod:`benchmark.agents.dqn`, and so are several
+envs in lock-step (``num_envs``: every env's exploration draws in env order, one batched actor pass, then the
+single-env body per env; one env is the single-env loop) and the opt-in ``fast_kernels`` (NHWC after the first
+convolution of every network, fused Adam).
 """
 
 from __future__ import annotations
@@ -21,8 +24,8 @@ import torch
 import torch.nn.functional as F
 from tqdm import tqdm
 
-from benchmark.agents.config import TD3Config
-from benchmark.agents.dqn import linear_schedule
+from benchmark.agents.config import AgentConfigError, TD3Config
+from benchmark.agents.dqn import env_seed, linear_schedule, stack_observations
 from benchmark.agents.folder import (
     Curve,
     interrupted,
@@ -32,7 +35,14 @@ from benchmark.agents.folder import (
     set_learning_rate,
     stop_on_sigterm,
 )
-from benchmark.agents.networks import TD3Actor, TD3Critic, batch_to_tensors, init_parameters, to_tensor
+from benchmark.agents.networks import (
+    TD3Actor,
+    TD3Critic,
+    batch_to_tensors,
+    init_parameters,
+    to_tensor,
+    use_fast_kernels,
+)
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import TD3_HIGH, TD3_LOW, NavEnv, RewardConfig
@@ -43,6 +53,8 @@ __all__ = ["train_td3"]
 def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress: bool = True) -> Path:
     """Trains a TD3 agent into the folder ``out`` and returns it (layout: :mod:`benchmark.agents`)."""
     out = Path(out)
+    if not (isinstance(config.num_envs, int) and config.num_envs >= 1):
+        raise AgentConfigError(f"--num-envs {config.num_envs!r} must be an integer >= 1")
     resuming = prepare_folder(out, config, resume)
     torch.set_num_threads(config.torch_threads)
     device = torch.device(config.device)
@@ -54,15 +66,12 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     low_t, high_t = torch.as_tensor(low, device=device), torch.as_tensor(high, device=device)
 
     reward = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision)
-    env = NavEnv(
-        config.suite,
-        config.scene,
-        observation=config.observation,
-        action="td3",
-        max_steps=config.max_steps,
-        seed=config.seed,
-        reward=reward,
-    )
+    envs = [
+        NavEnv(config.suite, config.scene, observation=config.observation, action="td3", max_steps=config.max_steps,
+               seed=env_seed(config.seed, i), reward=reward)
+        for i in range(config.num_envs)
+    ]  # fmt: skip
+    env = envs[0]
     space = env.observation_space
     actor = init_parameters(TD3Actor(config.observation, space), generator).to(device)
     critic1 = init_parameters(TD3Critic(config.observation, space), generator).to(device)
@@ -73,9 +82,13 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     actor_target.load_state_dict(actor.state_dict())
     critic1_target.load_state_dict(critic1.state_dict())
     critic2_target.load_state_dict(critic2.state_dict())
-    actor_optimizer = torch.optim.Adam(actor.parameters(), lr=config.actor_learning_rate)
+    fast = {"fused": True} if config.fast_kernels else {}
+    if config.fast_kernels:
+        for net in (actor, critic1, critic2, actor_target, critic1_target, critic2_target):
+            use_fast_kernels(net)
+    actor_optimizer = torch.optim.Adam(actor.parameters(), lr=config.actor_learning_rate, **fast)
     critic_optimizer = torch.optim.Adam(
-        list(critic1.parameters()) + list(critic2.parameters()), lr=config.critic_learning_rate
+        list(critic1.parameters()) + list(critic2.parameters()), lr=config.critic_learning_rate, **fast
     )
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), space, (2,), np.float32)
@@ -91,10 +104,14 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
         state = load_checkpoint(out / "checkpoints" / "latest.pt")
         for name, module in modules.items():
             module.load_state_dict(state[name])
+        for optimizer in (actor_optimizer, critic_optimizer):
+            for group in optimizer.param_groups:
+                group.update(fast)  # a loaded state sets `fused` back to its default
         set_learning_rate(actor_optimizer, config.actor_learning_rate)
         set_learning_rate(critic_optimizer, config.critic_learning_rate)
         rng.bit_generator.state = state["rng"]
-        env.np_random.bit_generator.state = state["env_rng"]
+        for e, env_rng in zip(envs, state.get("env_rngs", [state["env_rng"]]), strict=False):
+            e.np_random.bit_generator.state = env_rng
         visits.counts[:] = np.asarray(state["visits"])  # a tensor (a numpy array in older checkpoints)
         outcomes.extend(state["outcomes"])
         global_step, episode, updates = state["global_step"], state["episode"], state["updates"]
@@ -104,7 +121,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     def checkpoint() -> None:
         state = {name: module.state_dict() for name, module in modules.items()}
         state.update(
-            rng=rng.bit_generator.state, env_rng=env.np_random.bit_generator.state,
+            rng=rng.bit_generator.state, env_rng=envs[0].np_random.bit_generator.state,
+            env_rngs=[e.np_random.bit_generator.state for e in envs],
             visits=torch.from_numpy(visits.counts.copy()), outcomes=list(outcomes), global_step=global_step,
             episode=episode, updates=updates,
         )  # fmt: skip
@@ -119,83 +137,96 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
 
     bar = tqdm(total=budget if config.episodes is None else config.episodes, disable=not progress, mininterval=2.0)
     bar.update(global_step if config.episodes is None else episode)
-    obs, _ = env.reset(seed=None if resuming else config.seed)
-    episode_return, episode_steps, losses = 0.0, 0, []
+    observations = [e.reset(seed=None if resuming else env_seed(config.seed, i))[0] for i, e in enumerate(envs)]
+    returns, lengths, losses = [0.0] * len(envs), [0] * len(envs), []
     next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
     with stop_on_sigterm():
         while not done() and not interrupted(bar):
-            # Uniform random actions first, then the actor plus decaying Gaussian noise, clipped to the box.
-            noise = linear_schedule(
-                config.start_noise, config.end_noise, config.exploration_fraction * budget, global_step
-            )
-            if global_step < config.learning_starts:
-                action = rng.uniform(low, high).astype(np.float32)
-            else:
+            # Uniform random actions first, then the actor plus decaying Gaussian noise, clipped to the box: every
+            # env's draws in env order, then one actor pass for the envs past the random phase.
+            noises = [
+                linear_schedule(config.start_noise, config.end_noise, config.exploration_fraction * budget,
+                                global_step + i)
+                for i in range(len(envs))
+            ]  # fmt: skip
+            actions: list[np.ndarray | None] = []
+            draws: dict[int, np.ndarray] = {}
+            for i in range(len(envs)):
+                if global_step + i < config.learning_starts:
+                    actions.append(rng.uniform(low, high).astype(np.float32))
+                else:
+                    actions.append(None)
+                    draws[i] = rng.normal(0.0, noises[i] * half_range)
+            if draws:
                 with torch.no_grad():
-                    obs_t = to_tensor(obs, device)
-                    obs_t = {k: v[None] for k, v in obs_t.items()} if isinstance(obs_t, dict) else obs_t[None]
-                    action = actor(obs_t)[0].cpu().numpy()
-                action = np.clip(action + rng.normal(0.0, noise * half_range), low, high).astype(np.float32)
+                    batch = to_tensor(stack_observations([observations[i] for i in draws]), device)
+                    greedy = actor(batch).cpu().numpy()
+                for row, (i, draw) in enumerate(draws.items()):
+                    actions[i] = np.clip(greedy[row] + draw, low, high).astype(np.float32)
 
-            next_obs, reward, terminated, truncated, info = env.step(action)
-            global_step += 1
-            episode_steps += 1
-            episode_return += reward
-            visits.add(*info["pose"][:2])
-            if config.episodes is None:
-                bar.update(1)
-            buffer.add(obs, action, reward, 0.0 if terminated else config.gamma, next_obs)
-            obs = next_obs
-
-            # Critic update every train_frequency steps; actor and targets every policy_delay critic updates.
-            if global_step > config.learning_starts and global_step % config.train_frequency == 0:
-                b_obs, actions, rewards, discounts, b_next = batch_to_tensors(
-                    buffer.sample(config.batch_size, rng), device
-                )
-                with torch.no_grad():
-                    smoothing = torch.as_tensor(
-                        rng.normal(0.0, config.policy_noise, size=(len(actions), 2)), device=device
-                    )
-                    smoothing = smoothing.float().clamp(-config.noise_clip, config.noise_clip) * half_range_t
-                    next_actions = torch.maximum(torch.minimum(actor_target(b_next) + smoothing, high_t), low_t)
-                    next_q = torch.min(critic1_target(b_next, next_actions), critic2_target(b_next, next_actions))
-                    td_target = rewards + discounts * next_q
-                critic_loss = F.mse_loss(critic1(b_obs, actions), td_target) + F.mse_loss(
-                    critic2(b_obs, actions), td_target
-                )
-                critic_optimizer.zero_grad()
-                critic_loss.backward()
-                critic_optimizer.step()
-                losses.append(critic_loss.item())
-                updates += 1
-                if updates % config.policy_delay == 0:
-                    actor_loss = -critic1(b_obs, actor(b_obs)).mean()
-                    actor_optimizer.zero_grad()
-                    actor_loss.backward()
-                    actor_optimizer.step()
-                    with torch.no_grad():
-                        for net, target in (
-                            (actor, actor_target),
-                            (critic1, critic1_target),
-                            (critic2, critic2_target),
-                        ):
-                            for p, tp in zip(net.parameters(), target.parameters(), strict=True):
-                                tp.mul_(1.0 - config.tau).add_(p, alpha=config.tau)
-
-            if terminated or truncated:
-                outcomes.append(info["outcome"] == "success")
-                sr = sum(outcomes) / len(outcomes)
-                curve.write_episode(episode, episode_steps, global_step, episode_return, info["outcome"], sr, noise,
-                                    losses)  # fmt: skip
-                episode += 1
-                if config.episodes is not None:
+            for i, env in enumerate(envs):
+                if done():
+                    break
+                obs, action, noise = observations[i], actions[i], noises[i]
+                next_obs, reward, terminated, truncated, info = env.step(action)
+                global_step += 1
+                lengths[i] += 1
+                returns[i] += reward
+                visits.add(*info["pose"][:2])
+                if config.episodes is None:
                     bar.update(1)
-                bar.set_postfix(episode=episode, sr=f"{sr:.2f}", noise=f"{noise:.2f}")
-                obs, _ = env.reset()
-                episode_return, episode_steps, losses = 0.0, 0, []
-                if global_step >= next_checkpoint:
-                    checkpoint()
-                    next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
+                buffer.add(obs, action, reward, 0.0 if terminated else config.gamma, next_obs)
+                observations[i] = next_obs
+
+                # Critic update every train_frequency steps; actor and targets every policy_delay critic updates.
+                if global_step > config.learning_starts and global_step % config.train_frequency == 0:
+                    b_obs, b_actions, rewards, discounts, b_next = batch_to_tensors(
+                        buffer.sample(config.batch_size, rng), device
+                    )
+                    with torch.no_grad():
+                        smoothing = torch.as_tensor(
+                            rng.normal(0.0, config.policy_noise, size=(len(b_actions), 2)), device=device
+                        )
+                        smoothing = smoothing.float().clamp(-config.noise_clip, config.noise_clip) * half_range_t
+                        next_actions = torch.maximum(torch.minimum(actor_target(b_next) + smoothing, high_t), low_t)
+                        next_q = torch.min(critic1_target(b_next, next_actions), critic2_target(b_next, next_actions))
+                        td_target = rewards + discounts * next_q
+                    critic_loss = F.mse_loss(critic1(b_obs, b_actions), td_target) + F.mse_loss(
+                        critic2(b_obs, b_actions), td_target
+                    )
+                    critic_optimizer.zero_grad()
+                    critic_loss.backward()
+                    critic_optimizer.step()
+                    losses.append(critic_loss.item())
+                    updates += 1
+                    if updates % config.policy_delay == 0:
+                        actor_loss = -critic1(b_obs, actor(b_obs)).mean()
+                        actor_optimizer.zero_grad()
+                        actor_loss.backward()
+                        actor_optimizer.step()
+                        with torch.no_grad():
+                            for net, target in (
+                                (actor, actor_target),
+                                (critic1, critic1_target),
+                                (critic2, critic2_target),
+                            ):
+                                for p, tp in zip(net.parameters(), target.parameters(), strict=True):
+                                    tp.mul_(1.0 - config.tau).add_(p, alpha=config.tau)
+
+                if terminated or truncated:
+                    outcomes.append(info["outcome"] == "success")
+                    sr = sum(outcomes) / len(outcomes)
+                    curve.write_episode(episode, lengths[i], global_step, returns[i], info["outcome"], sr, noise,
+                                        losses)  # fmt: skip
+                    episode += 1
+                    if config.episodes is not None:
+                        bar.update(1)
+                    bar.set_postfix(episode=episode, sr=f"{sr:.2f}", noise=f"{noise:.2f}")
+                    observations[i], _ = env.reset()
+                    returns[i], lengths[i], losses = 0.0, 0, []
+                    if global_step >= next_checkpoint:
+                        checkpoint()
+                        next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
 
     checkpoint()
     save_torch({"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()},
@@ -203,5 +234,6 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     visits.save(out / "visits.npy")
     curve.close()
     bar.close()
-    env.close()
+    for e in envs:
+        e.close()
     return out

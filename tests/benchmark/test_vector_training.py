@@ -117,3 +117,28 @@ def test_a_curriculum_needs_one_env_and_num_envs_must_be_positive(room_suite, tm
     with pytest.raises(AgentConfigError, match="--num-envs 0"):
         train_dqn(DQNConfig(suite=str(room_suite), scene="room", num_envs=0, total_steps=10), tmp_path / "x")
     assert not (tmp_path / "x").exists()
+
+
+def train_td3(suite: Path, out: Path, steps: int, *extra: str) -> Path:
+    assert agents_main(["train", "td3", "--suite", str(suite), *SHORT, "--steps", str(steps), "--out", str(out),
+                        *extra]) == 0  # fmt: skip
+    return out
+
+
+def test_td3_with_several_envs_is_reproducible_acts_in_the_box_and_resumes(room_suite, tmp_path):
+    from benchmark.agents.policy import load_td3_policy
+
+    fast = ["--num-envs", "3", "--fast-kernels", "true"]
+    a = train_td3(room_suite, tmp_path / "a", 300, *fast)
+    b = train_td3(room_suite, tmp_path / "b", 300, *fast)
+    assert digest(a / "model.pt") == digest(b / "model.pt") and read_curve(a) == read_curve(b)
+    assert int(np.load(a / "visits.npy").sum()) == 300
+    policy = load_td3_policy(a)
+    env = NavEnv(str(room_suite), "room", action="td3", seed=0)
+    obs, _ = env.reset(seed=1)
+    v, w = policy.act(obs)
+    env.close()
+    assert 0.0 <= v <= 0.25 and -1.0 <= w <= 1.0
+    train_td3(room_suite, a, 500, *fast, "--resume")
+    assert int(np.load(a / "visits.npy").sum()) == 500
+    assert len(torch.load(a / "checkpoints" / "latest.pt", weights_only=True)["env_rngs"]) == 3
