@@ -755,6 +755,11 @@ class SandboxedPolicy(PolicyProcess):
     def _accept(self, spec: Any) -> ObservationSpec:
         return _clean_spec(spec)  # the child is untrusted: rebuild its announced spec from plain values
 
+    def start(self) -> ObservationSpec:
+        if self.deadline is not None and time.monotonic() >= self.deadline:
+            raise PolicyFailure(f"policy {self.spec!r} is not (re)started: the evaluation's deadline has passed")
+        return super().start()
+
     def _await(self, timeout: float, what: str) -> None:
         if self.deadline is not None and (left := self.deadline - time.monotonic()) < timeout:
             assert self._conn is not None

@@ -83,10 +83,13 @@ def public_reason(text: str, secret: bytes | None) -> str:
     return text if len(text) <= REASON_CHARS else text[: REASON_CHARS - len(tail)] + tail
 
 
-def work_prefix(submission_id: int) -> str:
+def work_prefix(submission_id: int, evaluator_pid: int | None = None) -> str:
     """Name prefix of a submission's evaluation folder in the temporary folder (its unpacked code, its run), so
-    whoever outlives a killed evaluator can remove what it left (:meth:`leaderboard.worker.Evaluator.evaluate`)."""
-    return f"scenebench-eval-{int(submission_id)}-"
+    whoever outlives a killed evaluator can remove what it left (:meth:`leaderboard.worker.Evaluator.evaluate`).
+    It holds the evaluating process's pid (default: this one's): submission ids repeat across databases, and one
+    server's cleanup must never reach the live folder of an evaluation elsewhere on the machine."""
+    pid = os.getpid() if evaluator_pid is None else int(evaluator_pid)
+    return f"scenebench-eval-{int(submission_id)}-{pid}-"
 
 
 def _scene_rows(rows: list[dict[str, Any]], tiers: dict[str, str], ss: dict[str, float]) -> list[dict[str, Any]]:

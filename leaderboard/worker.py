@@ -50,11 +50,11 @@ def _evaluator(conn: Any, db_path: str, secret: bytes | None, limits: SandboxLim
         conn.send("failed" if "failed" in result else "done")
 
 
-def _remove_leftovers(submission_id: int) -> None:
+def _remove_leftovers(submission_id: int, evaluator_pid: int) -> None:
     """Removes the evaluation folder a killed or dead evaluator left behind (its ``finally`` never ran)."""
     from leaderboard.scoring import work_prefix
 
-    for folder in Path(tempfile.gettempdir()).glob(work_prefix(submission_id) + "*"):
+    for folder in Path(tempfile.gettempdir()).glob(work_prefix(submission_id, evaluator_pid) + "*"):
         shutil.rmtree(folder, ignore_errors=True)
 
 
@@ -113,9 +113,9 @@ class Evaluator:
         if not answered:
             self._proc.join(1)  # reap a dead evaluator first, or it still counts as alive (and "exceeded" its time)
             alive = self._proc.is_alive()
-            code = self._proc.exitcode
+            code, pid = self._proc.exitcode, self._proc.pid
             self.close()
-            _remove_leftovers(submission_id)
+            _remove_leftovers(submission_id, pid)
             if self.store.submission(submission_id)["status"] == "running":
                 why = f"exceeded {wall:.0f} s of wall-clock time (killed)" if alive else f"died (exit code {code})"
                 self.store.fail(submission_id, f"the evaluator process {why}")

@@ -225,10 +225,14 @@ def test_a_killed_evaluator_leaves_no_submission_code_behind(public_tmp: Path) -
     store = Store(db)
     assert store.claim_next() == sid
     evaluator = Evaluator(store, trusted_code=True)
-    leftovers = lambda: list(Path(tempfile.gettempdir()).glob(work_prefix(sid) + "*"))  # noqa: E731
+    pid: list[int] = []
+    # this evaluator's folders only: a test beside this one may evaluate its own submission 1 elsewhere
+    leftovers = lambda: list(Path(tempfile.gettempdir()).glob(work_prefix(sid, pid[0]) + "*")) if pid else []  # noqa: E731
 
     def kill_when_unpacked() -> None:  # what the OOM killer or an operator's kill -9 does mid-evaluation
         for _ in range(600):
+            if evaluator._proc is not None and not pid:
+                pid.append(evaluator._proc.pid)
             if leftovers() and evaluator._proc is not None:
                 time.sleep(1.0)
                 os.kill(evaluator._proc.pid, 9)
@@ -243,7 +247,7 @@ def test_a_killed_evaluator_leaves_no_submission_code_behind(public_tmp: Path) -
         killer.join()
         evaluator.close()
     assert status == "failed" and "died" in store.submission(sid)["reason"]
-    assert leftovers() == []
+    assert pid and leftovers() == []
 
 
 TRACKER = GOOD_AGENT.replace("def make_policy():\n", """def make_policy():

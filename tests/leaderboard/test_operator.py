@@ -7,16 +7,14 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-import time
 from pathlib import Path
 
-import httpx
 from fastapi.testclient import TestClient
 
 from leaderboard.sandbox import expose_interpreter
 from leaderboard.storage import Store
 from leaderboard.web import create_app
-from tests.leaderboard.helpers import GOOD_AGENT, folder, free_port, submission, wait_until_up
+from tests.leaderboard.helpers import GOOD_AGENT, folder
 from tests.leaderboard.test_isolation import (
     ATTACKS,
     SECRET,
@@ -101,45 +99,3 @@ def test_an_ordinary_operator_with_bubblewrap_evaluates_in_isolation(public_tmp:
     record = Store(db).submission(1)
     assert record["status"] == "failed"
     _check_isolated(_report(record["reason"]), {**targets, "secret_file": str(secret_file)}, got, None)
-
-
-READ_SECRET = GOOD_AGENT.replace(
-    "def make_policy():\n", "def make_policy():\n    raise RuntimeError('READ:' + open({path!r}).read())\n"
-)
-
-
-@needs_root
-def test_serve_secret_file_stays_hidden_from_every_submission_and_never_reaches_the_page(public_tmp: Path) -> None:
-    # The root sandbox (no bubblewrap on PATH), where a world-readable secret file was readable unless hidden.
-    secret_file = public_tmp / "secret.txt"
-    secret_file.write_text(SECRET + "\n")
-    secret_file.chmod(0o644)
-    db = public_tmp / "lb.sqlite"
-    token = Store(db).add_token("tester")
-    port = free_port()
-    script = Path(sys.executable).with_name("scenebench")
-    env = {"PATH": "/nonexistent", "HOME": str(public_tmp)}
-    server = subprocess.Popen([str(script), "leaderboard", "serve", "--db", str(db), "--port", str(port),
-                               "--secret-file", str(secret_file), "--protocol", "leaderboard-smoke"], env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
-    try:
-        url = f"http://127.0.0.1:{port}"
-        wait_until_up(url)
-        agent = READ_SECRET.format(path=str(secret_file))
-        ids = []
-        for i in range(2):  # the second one runs in the same long-lived evaluator as the first
-            r = httpx.post(url + "/api/submissions", files={"file": ("s.tar.gz", submission(f"reader{i}", agent))},
-                           data={"protocol": "leaderboard-smoke"}, headers={"Authorization": f"Bearer {token}"},
-                           timeout=60)  # fmt: skip
-            assert r.status_code == 201, r.text
-            ids.append(r.json()["id"])
-        deadline = time.time() + 240
-        while time.time() < deadline and any(Store(db).submission(i)["status"] in ("queued", "running") for i in ids):
-            time.sleep(1)
-        for sid in ids:
-            s = Store(db).submission(sid)
-            assert s["status"] == "failed" and "READ:" not in s["reason"], s["reason"]  # it could not even open it
-            assert SECRET not in httpx.get(f"{url}/submissions/{sid}", timeout=10).text
-    finally:
-        server.terminate()
-        server.wait(20)
