@@ -201,9 +201,25 @@ def td3_rates(args: argparse.Namespace, space, rng: np.random.Generator, gen: to
             a_loss.backward()
             a_opt.step()
 
-    rates = interleaved({"one": (1, td3_update), "two": (2, td3_update)}, args.updates)
+    def actor_step(new: bool):
+        def step() -> None:  # today: the 5-channel input and the critic's weight gradients; new: frozen, folded
+            obs = to_tensor(td3_buffer.sample(64, rng)["obs"])
+            critics[0].requires_grad_(not new)
+            q = critics[0].linear_in_action(obs, actor(obs)) if new else critics[0](obs, actor(obs))
+            a_opt.zero_grad()
+            (-q.mean()).backward()
+            a_opt.step()
+            critics[0].requires_grad_(True)
+
+        return step
+
+    rates = interleaved({"one": (1, td3_update), "two": (2, td3_update), "actor_old": (1, actor_step(False)),
+                         "actor_new": (1, actor_step(True))}, args.updates)  # fmt: skip
     return {"td3_critic_updates_per_s": round(rates["one"], 1),
-            "td3_critic_updates_per_s_2_threads": round(rates["two"], 1)}  # fmt: skip
+            "td3_critic_updates_per_s_2_threads": round(rates["two"], 1),
+            "td3_actor_steps_per_s": round(rates["actor_old"], 1),
+            "td3_actor_steps_per_s_frozen_folded": round(rates["actor_new"], 1),
+            "td3_actor_step_speedup": round(rates["actor_new"] / rates["actor_old"], 3)}  # fmt: skip
 
 
 if __name__ == "__main__":

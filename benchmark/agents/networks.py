@@ -29,6 +29,7 @@ from typing import Any
 
 import gymnasium
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 from benchmark.env import TD3_HIGH, TD3_LOW
@@ -250,7 +251,34 @@ class TD3Critic(nn.Module):
 
     def forward(self, obs: Any, action: torch.Tensor) -> torch.Tensor:
         if self.fused:
-            features = self.encoder(local_map_action(obs, action))
-        else:
-            features = torch.cat([self.encoder(obs), unit_action(action)], dim=-1)
+            return self.on_fused(local_map_action(obs, action))
+        features = torch.cat([self.encoder(obs), unit_action(action)], dim=-1)
         return self.head(features).squeeze(-1)
+
+    def on_fused(self, fused: torch.Tensor) -> torch.Tensor:
+        """Q of a batch already fused with its actions, (B, 5, H, W) from :func:`local_map_action` (``local_map``
+        only), so that both critics (and their targets) share one fusion."""
+        return self.head(self.encoder(fused)).squeeze(-1)
+
+    def linear_in_action(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        """``forward(obs, action)`` (``local_map`` only) with the action map folded into the first convolution.
+
+        M_v = v M_p and M_w = w M_p (M_p is 0/1), and a convolution is linear, so conv(M, M_a) = conv(M; W[:, :3]) +
+        v conv(M_p; W[:, 3]) + w conv(M_p; W[:, 4]) + b. The actor's update then never builds the 5-channel input nor
+        its input gradient (the costliest part of that update: ~2x faster, ``perf/train.py``); equal to ``forward``
+        within float32 noise.
+
+        Args:
+            obs: (B, 3, H, W) local maps.
+            action: (B, 2) actions (v m/s, w rad/s).
+        """
+        trunk = self.encoder.trunk
+        conv = trunk[0]
+        weight = conv.weight
+        out = F.conv2d(obs, weight[:, :3], conv.bias, stride=conv.stride, padding=conv.padding)
+        robot = F.conv2d(obs[:, 1:2], torch.cat([weight[:, 3:4], weight[:, 4:5]]), None, stride=conv.stride,
+                         padding=conv.padding)  # fmt: skip
+        v, w = action[:, 0, None, None, None], action[:, 1, None, None, None]
+        channels = weight.shape[0]
+        out = out + v * robot[:, :channels] + w * robot[:, channels:]
+        return self.head(trunk[1:](out)).squeeze(-1)

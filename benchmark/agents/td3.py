@@ -11,7 +11,7 @@ action whose std decays linearly from ``start_noise`` to ``end_noise`` (fraction
 random episodes. Randomness, checkpoints and ``resume`` as in :mod:`benchmark.agents.dqn`, and so are several
 envs in lock-step (``num_envs``: every env's exploration draws in env order, one batched actor pass, then the
 single-env body per env; one env is the single-env loop) and the opt-in ``fast_kernels`` (NHWC after the first
-convolution of every network, fused Adam).
+convolution of every network, fused Adam, the actor's step through :meth:`TD3Critic.linear_in_action`).
 """
 
 from __future__ import annotations
@@ -46,6 +46,7 @@ from benchmark.agents.networks import (
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import TD3_HIGH, TD3_LOW, NavEnv, RewardConfig
+from benchmark.observations import local_map_action
 
 __all__ = ["train_td3"]
 
@@ -99,6 +100,9 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
         "critic1_target": critic1_target, "critic2_target": critic2_target,
         "actor_optimizer": actor_optimizer, "critic_optimizer": critic_optimizer,
     }  # fmt: skip
+    fused = critic1.fused
+    sources = [p for net in (actor, critic1, critic2) for p in net.parameters()]
+    targets = [p for net in (actor_target, critic1_target, critic2_target) for p in net.parameters()]
     global_step, episode, updates = 0, 0, 0
     if resuming:
         state = load_checkpoint(out / "checkpoints" / "latest.pt")
@@ -189,29 +193,40 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                         )
                         smoothing = smoothing.float().clamp(-config.noise_clip, config.noise_clip) * half_range_t
                         next_actions = torch.maximum(torch.minimum(actor_target(b_next) + smoothing, high_t), low_t)
-                        next_q = torch.min(critic1_target(b_next, next_actions), critic2_target(b_next, next_actions))
+                        if fused:  # one fusion of (M, M_a) serves both critics: the same numbers, computed once
+                            fused_next = local_map_action(b_next, next_actions)
+                            next_q = torch.min(critic1_target.on_fused(fused_next), critic2_target.on_fused(fused_next))
+                        else:
+                            next_q = torch.min(critic1_target(b_next, next_actions),
+                                               critic2_target(b_next, next_actions))  # fmt: skip
                         td_target = rewards + discounts * next_q
-                    critic_loss = F.mse_loss(critic1(b_obs, b_actions), td_target) + F.mse_loss(
-                        critic2(b_obs, b_actions), td_target
-                    )
+                    if fused:
+                        fused_now = local_map_action(b_obs, b_actions)
+                        q1, q2 = critic1.on_fused(fused_now), critic2.on_fused(fused_now)
+                    else:
+                        q1, q2 = critic1(b_obs, b_actions), critic2(b_obs, b_actions)
+                    critic_loss = F.mse_loss(q1, td_target) + F.mse_loss(q2, td_target)
                     critic_optimizer.zero_grad()
                     critic_loss.backward()
                     critic_optimizer.step()
                     losses.append(critic_loss.item())
                     updates += 1
                     if updates % config.policy_delay == 0:
-                        actor_loss = -critic1(b_obs, actor(b_obs)).mean()
+                        # The critic is frozen for the actor's step: its weight gradients were computed and then
+                        # zeroed before the next critic step anyway (same numbers, less work).
+                        critic1.requires_grad_(False)
+                        proposed = actor(b_obs)
+                        if fused and config.fast_kernels:
+                            actor_loss = -critic1.linear_in_action(b_obs, proposed).mean()
+                        else:
+                            actor_loss = -critic1(b_obs, proposed).mean()
                         actor_optimizer.zero_grad()
                         actor_loss.backward()
                         actor_optimizer.step()
-                        with torch.no_grad():
-                            for net, target in (
-                                (actor, actor_target),
-                                (critic1, critic1_target),
-                                (critic2, critic2_target),
-                            ):
-                                for p, tp in zip(net.parameters(), target.parameters(), strict=True):
-                                    tp.mul_(1.0 - config.tau).add_(p, alpha=config.tau)
+                        critic1.requires_grad_(True)
+                        with torch.no_grad():  # soft target updates, one fused call per list
+                            torch._foreach_mul_(targets, 1.0 - config.tau)
+                            torch._foreach_add_(targets, sources, alpha=config.tau)
 
                 if terminated or truncated:
                     outcomes.append(info["outcome"] == "success")

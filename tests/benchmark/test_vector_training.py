@@ -16,6 +16,7 @@ from benchmark.agents.dqn import env_seed, train_dqn
 from benchmark.agents.folder import load_config
 from benchmark.agents.networks import ChannelsLastReLU, DQNNetwork, init_parameters, use_fast_kernels
 from benchmark.env import NavEnv
+from benchmark.observations import local_map_action
 from scenegen.suites import write_suite
 from tests.benchmark.test_agents import read_curve
 from tests.benchmark.test_world import box_room
@@ -142,3 +143,28 @@ def test_td3_with_several_envs_is_reproducible_acts_in_the_box_and_resumes(room_
     train_td3(room_suite, a, 500, *fast, "--resume")
     assert int(np.load(a / "visits.npy").sum()) == 500
     assert len(torch.load(a / "checkpoints" / "latest.pt", weights_only=True)["env_rngs"]) == 3
+
+
+def test_the_critic_with_the_action_folded_into_its_first_convolution_equals_the_fused_input(room_suite):
+    from benchmark.agents.networks import TD3Actor, TD3Critic
+
+    env = NavEnv(str(room_suite), "room", action="td3", seed=0)
+    space = env.observation_space
+    obs = torch.as_tensor(np.stack([env.reset(seed=k)[0] for k in range(16)]))
+    env.close()
+    gen = torch.Generator().manual_seed(4)
+    critic = init_parameters(TD3Critic("local_map", space), gen)
+    actor = init_parameters(TD3Actor("local_map", space), gen)
+    grads = []
+    for value in (critic.forward, critic.linear_in_action):  # the reference: the 5-channel (M, M_a) input
+        actor.zero_grad()
+        q = value(obs, actor(obs))
+        (-q.mean()).backward()
+        grads.append((q.detach(), [p.grad.clone() for p in actor.parameters()]))
+    (q_ref, g_ref), (q_lin, g_lin) = grads
+    assert torch.allclose(q_lin, q_ref, atol=1e-5, rtol=1e-5)
+    for a, b in zip(g_ref, g_lin, strict=True):
+        assert torch.allclose(a, b, atol=1e-6, rtol=1e-4)
+    with torch.no_grad():
+        proposed = actor(obs)
+        assert torch.equal(critic.on_fused(local_map_action(obs, proposed)), critic(obs, proposed))
