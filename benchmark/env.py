@@ -4,7 +4,8 @@ Reward (Eq. 8): r_t = r_step + r_succ if d_t < 0.25 m, else r_coll on collision,
 The paper lists the three cases without saying which wins when two hold; here success wins over collision
 (the goal was reached) and collision over moving away (the larger penalty). Each term is returned by name in
 ``info["reward_terms"]``. Constants (Sec. IV-A): DQN r_step 0, r_succ 1, r_nav -0.001, r_coll -1; TD3 r_step
--0.05, r_succ 5, r_nav -0.1, r_coll -5.
+-0.05, r_succ 5, r_nav -0.1, r_coll -5. Training presets may add a dense progress term
+(``RewardConfig.progress``, :mod:`benchmark.shaping`); it is off in the paper's configuration and in evaluation.
 
 Episodes end (DESIGN.md section 5) in ``success`` (d < 0.25 m) or ``collision`` (terminated), or ``timeout``
 (truncated) after ``time_limit_s`` of simulated time (default 200 s) or ``max_steps`` steps; training uses the
@@ -35,6 +36,7 @@ from benchmark.errors import ActionError, WorldError
 from benchmark.lidar import LidarConfig
 from benchmark.observations import SensorFrame, get_observation
 from benchmark.robot import wrap_angle
+from benchmark.shaping import GoalDistance
 from benchmark.world import World
 from scenegen.episodes import Episode, sample_episodes
 from scenegen.suites import load_suite
@@ -59,12 +61,14 @@ class RewardConfig:
         success: r_succ, when the distance to the goal drops below the goal tolerance.
         nav: r_nav, when the robot moved away from the goal this step.
         collision: r_coll, on contact with an obstacle.
+        progress: k of the progress term, per metre of shortest-path progress (0: Eq. 8 as the paper has it).
     """
 
     step: float
     success: float
     nav: float
     collision: float
+    progress: float = 0.0
 
 
 REWARDS: dict[str, RewardConfig] = {
@@ -163,6 +167,10 @@ class NavEnv(gymnasium.Env):
             raise WorldError(f"max_steps {self.max_steps!r} must be >= 1")
         self.fixed_episodes = self.suite_scene.episodes()
         self._grid = self.suite_scene.map().grid
+        self._goal_distance: GoalDistance | None = None
+        if self.reward_config.progress:
+            self._goal_distance = GoalDistance(self._grid, self.suite_scene.map().resolution, self.world.robot.radius)
+        self._geodesic = math.inf
         self.log_dir = Path(log_dir) if log_dir is not None else None
         self.log_metadata = {str(k): str(v) for k, v in (log_metadata or {}).items()}
         self._reset_seed: int | None = None
@@ -215,6 +223,9 @@ class NavEnv(gymnasium.Env):
         self._steps = 0
         self._resets += 1
         self._distance, _ = goal_in_agent_frame(self.world.pose, self._episode.goal)
+        if self._goal_distance is not None:
+            self._goal_distance.set_goal(self._episode.goal)
+            self._geodesic = self._goal_distance(*self.world.pose[:2])
         ranges = self.world.scan()
         if self.log_dir is not None:
             self._open_logger()
@@ -244,6 +255,11 @@ class NavEnv(gymnasium.Env):
             if distance > self._distance:
                 terms["nav"] = cfg.nav
         self._distance = distance
+        if self._goal_distance is not None:
+            geodesic = self._goal_distance(*result.pose[:2])
+            both = math.isfinite(geodesic) and math.isfinite(self._geodesic)
+            terms["progress"] = cfg.progress * (self._geodesic - geodesic) if both else 0.0
+            self._geodesic = geodesic
         terminated = outcome in ("success", "collision")
         truncated = not terminated and self._steps >= self.max_steps
         self._done = terminated or truncated

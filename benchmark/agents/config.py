@@ -54,6 +54,9 @@ class DQNConfig:
     """r_nav of Eq. 8, when the robot moved away from the goal (DQN: -0.001)."""
     reward_collision: float = -1.0
     """r_coll of Eq. 8 (DQN: -1)."""
+    reward_progress: float = 0.0
+    """k of the progress term k * (D_{t-1} - D_t), D the shortest-path distance to the goal in m
+    (:mod:`benchmark.shaping`, potential-based shaping); 0 is Eq. 8 as the paper has it."""
     learning_rate: float = 1e-4
     """Adam learning rate (Table I)."""
     gamma: float = 0.99
@@ -127,6 +130,8 @@ class TD3Config:
     """r_nav of Eq. 8 (TD3: -0.1)."""
     reward_collision: float = -5.0
     """r_coll of Eq. 8 (TD3: -5)."""
+    reward_progress: float = 0.0
+    """k of the progress term, as for DQN (0: Eq. 8)."""
     actor_learning_rate: float = 5e-5
     """Adam learning rate of the actor (Table I)."""
     critic_learning_rate: float = 1e-3
@@ -183,20 +188,38 @@ PRESETS: dict[str, dict[str, dict[str, Any]]] = {
             "torch_threads": 2,
             "double_q": True,
             "n_step": 3,
-            "max_steps": 500,
+            "max_steps": 1_000,
             "learning_rate": 2.5e-4,
             "learning_starts": 5_000,
             "exploration_fraction": 0.25,
             "total_steps": 600_000,
+            "reward_progress": 0.1,
         },
     },
-    "td3": {"table1": {}},
+    "td3": {
+        "table1": {},
+        "fast": {
+            "preset": "fast",
+            "num_envs": 8,
+            "fast_kernels": True,
+            "torch_threads": 2,
+            "max_steps": 1_000,
+            "train_frequency": 4,
+            "exploration_fraction": 0.25,
+            "total_steps": 300_000,
+            "reward_progress": 0.5,
+        },
+    },
 }
 """Named starting points for ``train --preset NAME``: ``table1`` is Table I (the documented baseline, the field
 defaults); ``fast`` trains the local-map DQN in far less wall time: 8 envs in lock-step with batched acting, the
 update's fast kernels and both cores, plus the sample-efficiency settings the field uses (Double DQN, 3-step
-returns), the 500-step T_max and 2.5e-4 learning rate the shipped agent started with, and a shorter epsilon decay.
-Options given next to ``--preset`` override its values."""
+returns), the 2.5e-4 learning rate the shipped agent started with, T_max 1,000 steps (scene a's longest
+suite path, 11.2 m, takes ~750), a shorter epsilon decay, and
+a dense progress reward (``reward_progress``, potential-based shaping on the shortest-path distance to the goal,
+:mod:`benchmark.shaping`; k = 0.1 per metre, a whole path worth about one success). TD3's ``fast`` preset is the
+same recipe on Table I's TD3 (8 envs, fast kernels, both cores, k = 0.5 per metre for its 5x larger rewards, one
+critic update per 4 env steps). Options given next to ``--preset`` override its values."""
 
 
 def preset_config(kind: str, preset: str = "table1", **overrides: Any) -> AgentConfig:

@@ -113,7 +113,8 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     rng = np.random.default_rng(config.seed)
     generator = torch.Generator().manual_seed(config.seed)
 
-    rewards = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision)
+    rewards = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision,
+                           config.reward_progress)
 
     def make_env(suite: str, scene: str, index: int = 0) -> NavEnv:
         return NavEnv(suite, scene, observation=config.observation, action="dqn", max_steps=config.max_steps,

@@ -66,7 +66,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     half_range_t = torch.as_tensor(half_range, device=device)
     low_t, high_t = torch.as_tensor(low, device=device), torch.as_tensor(high, device=device)
 
-    reward = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision)
+    reward = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision,
+                           config.reward_progress)
     envs = [
         NavEnv(config.suite, config.scene, observation=config.observation, action="td3", max_steps=config.max_steps,
                seed=env_seed(config.seed, i), reward=reward)

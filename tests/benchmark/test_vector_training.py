@@ -112,6 +112,9 @@ def test_presets_set_their_values_and_options_override_them(room_suite, tmp_path
     out = train(room_suite, tmp_path / "p", 200, "--preset", "fast", "--num-envs", "2", "--torch-threads", "1")
     saved = load_config(out)
     assert (saved.preset, saved.num_envs, saved.fast_kernels, saved.n_step) == ("fast", 2, True, 3)
+    assert saved.reward_progress == PRESETS["dqn"]["fast"]["reward_progress"] > 0
+    td3 = preset_config("td3", "fast", num_envs=3)
+    assert (td3.preset, td3.num_envs, td3.fast_kernels) == ("fast", 3, True) and td3.reward_progress > 0
 
 
 def test_a_curriculum_needs_one_env_and_num_envs_must_be_positive(room_suite, tmp_path):
