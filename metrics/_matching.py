@@ -35,7 +35,9 @@ from tqdm.auto import tqdm
 
 from metrics._rotation import rotate_reference, rotation_table
 
-__all__ = ["Matches", "correlation_backends", "match_fast", "match_reference", "select_backend"]
+__all__ = [
+    "Matches", "corner_counts", "correlation_backends", "match_fast", "match_reference", "select_backend",
+]  # fmt: skip
 
 # Output of one correlation call is kept near this size, so a chunk's scores stay in memory comfortably.
 _CHUNK_BYTES = 32 * 2**20
@@ -145,13 +147,14 @@ def _onednn_works() -> bool:
 
 
 def correlation_backends(device: torch.device) -> tuple[str, ...]:
-    """Exact correlation backends usable on ``device``: the direct ones fastest first, then ``"fft"`` on CPU.
+    """Exact correlation backends usable on ``device``: the dense direct ones fastest first, then on CPU ``"fft"``
+    and ``"corners"`` (the corner sums of :mod:`metrics._corner_correlation`, for templates below 2**16 pixels).
 
-    :func:`select_backend` picks between the first one and ``"fft"``. The FFT runs in scipy on the host, so it is
-    not offered for other devices (it would work there, through a copy to the host and back, but was not measured).
+    :func:`select_backend` picks among the first one, ``"fft"`` and ``"corners"``. The FFT and the corner sums run
+    on the host, so they are not offered for other devices.
     """
     direct = ("onednn-int8", "conv2d") if device.type == "cpu" and _onednn_works() else ("conv2d",)
-    return (*direct, "fft") if device.type == "cpu" else direct
+    return (*direct, "fft", "corners") if device.type == "cpu" else direct
 
 
 _BACKENDS = {"onednn-int8": _correlate_onednn, "conv2d": _correlate_conv2d}
@@ -238,16 +241,55 @@ def _fft_is_cheaper(direct: str, image_shape: tuple[int, int], h: int, w: int) -
     return fft_s < direct_s
 
 
-def select_backend(device: torch.device, image_shape: tuple[int, int], h: int, w: int) -> str:
+# The corner sums (metrics._corner_correlation) cost per (corner, output position) pair, where the positions
+# include the w columns per row that ride along: k * corners * ((ho - 1) (W + 1) + wo). Measured on this project's
+# CI machine (2-core AMD EPYC, AVX2, one thread, 60 x 60 local maps x 360 angles in 200 x 200 box maps, ~125
+# corners a rotation): 45 ms of sums for 360 columns, k = 3.5 ps, plus ~0.25 ns a position for the scoring.
+# On the same machine one oneDNN int8 column costs ~12 ps a multiply-accumulate (perf/similarity.py); so for
+# outline maps, whose corners are a small share of h * w, the corners win by a wide margin.
+_CORNER_S_PER_POINT = 3.5e-12
+_CORNER_SCORE_S_PER_POSITION = 0.25e-9
+
+
+def corner_counts(templates: np.ndarray) -> np.ndarray:
+    """Corner count of each (K, h, w) 0/1 template: the sum of |D| (a +-2 corner counts twice), (K,) int64.
+
+    Rotation changes it a little (a rotated straight edge turns into a staircase), so it is an estimate of the
+    work per column, for :func:`select_backend`.
+    """
+    t = np.pad(np.asarray(templates, dtype=np.int8), ((0, 0), (1, 1), (1, 1)))
+    d = t[:, 1:, 1:] - t[:, :-1, 1:] - t[:, 1:, :-1] + t[:, :-1, :-1]
+    return np.abs(d).sum(axis=(1, 2), dtype=np.int64)
+
+
+def _corners_are_cheaper(direct: str, image_shape: tuple[int, int], h: int, w: int, corners: float) -> bool:
+    """Whether the corner sums, at ``corners`` corners a column, beat ``direct`` (or the FFT) by the cost models."""
+    ho, wo = image_shape[0] - h + 1, image_shape[1] - w + 1
+    span = (ho - 1) * (image_shape[1] + 1) + wo
+    corner_s = _CORNER_S_PER_POINT * corners * span + _CORNER_SCORE_S_PER_POSITION * span
+    direct_s = _DIRECT_S_PER_MAC[direct] * h * w * ho * wo
+    hf, wf = _fft_shape(image_shape)
+    fft_s = _FFT_S_PER_POINT * hf * wf * max(1.0, float(np.log2(hf * wf)))
+    return corner_s < min(direct_s, fft_s)
+
+
+def select_backend(
+    device: torch.device, image_shape: tuple[int, int], h: int, w: int, corners: float | None = None
+) -> str:
     """The correlation backend :func:`match_fast` uses by default for (h, w) templates in an (H, W) image.
 
-    The fastest direct backend on ``device``, or ``"fft"`` where it is offered and the cost model above predicts
-    it to be faster.
+    With ``corners`` (the mean corner count of the templates, :func:`corner_counts`)
+    and where ``"corners"`` is offered, the corner sums when their cost model predicts them to be faster; else the
+    fastest direct backend on ``device``, or ``"fft"`` where it is offered and predicted to be faster.
     """
     backends = correlation_backends(device)
-    if "fft" in backends and _fft_is_cheaper(backends[0], image_shape, h, w):
+    dense = [b for b in backends if b != "corners"]
+    if corners is not None and "corners" in backends and h * w < 2**16:
+        if _corners_are_cheaper(dense[0], image_shape, h, w, corners):
+            return "corners"
+    if "fft" in dense and _fft_is_cheaper(dense[0], image_shape, h, w):
         return "fft"
-    return backends[0]
+    return dense[0]
 
 
 # ----------------------------------------------------------------------------------------------------------------
@@ -260,6 +302,12 @@ def _device_table(h: int, w: int, angles: tuple[float, ...], device: torch.devic
     return torch.tensor(rotation_table(h, w, angles), device=device)
 
 
+@lru_cache(maxsize=8)
+def _int32_table(h: int, w: int, angles: tuple[float, ...]) -> np.ndarray:
+    """The rotation gather table as int32 for the corner sums (half the memory traffic of int64)."""
+    return rotation_table(h, w, angles).astype(np.int32)
+
+
 def match_fast(
     image: np.ndarray,
     templates: np.ndarray,
@@ -270,11 +318,14 @@ def match_fast(
     progress: bool | None = None,
     backend: str | None = None,
     column_scores: bool = False,
+    threads: int | None = None,
 ) -> Matches:
     """Batched equivalent of :func:`match_reference` (same arguments; see the module docstring for the method).
 
-    ``backend`` picks a correlation backend by name (tests use it); by default :func:`select_backend` chooses.
-    Every backend gives the same counts, so the result does not depend on the choice.
+    ``backend`` picks a correlation backend by name (tests use it); by default :func:`select_backend` chooses,
+    given the templates' corner counts. Every backend gives the same counts, so the result does not depend on the
+    choice. ``threads``: threads of the corner sums (default: the free cores, ``free_cores``); the dense backends
+    follow torch's thread setting.
     """
     dev = torch.device(device)
     k_count, h, w = templates.shape
@@ -282,8 +333,17 @@ def match_fast(
     big, wide = image.shape
     ho, wo = big - h + 1, wide - w + 1
     z_dtype = torch.float32 if n * n <= 2**24 else torch.float64
-    backend = backend or select_backend(dev, image.shape, h, w)
-    correlate = _FFTCorrelation(image, h, w, z_dtype) if backend == "fft" else _BACKENDS[backend]
+    if backend is None:
+        corners = float(corner_counts(templates).mean()) if dev.type == "cpu" else None
+        backend = select_backend(dev, image.shape, h, w, corners)
+    if backend not in correlation_backends(dev):
+        raise ValueError(f"correlation backend {backend!r} is not offered on {dev}; use one of "
+                         f"{', '.join(correlation_backends(dev))}")  # fmt: skip
+    correlate = None
+    if backend == "fft":
+        correlate = _FFTCorrelation(image, h, w, z_dtype)
+    elif backend != "corners":
+        correlate = _BACKENDS[backend]
 
     # Image statistics, once: window sums (exact integers) and the per-position factor Wt / sqrt(S_w (N - S_w)).
     integral = cv2.integral(image.astype(np.float64))
@@ -298,6 +358,12 @@ def match_fast(
     image_t = torch.from_numpy(np.array(image, order="C")).to(dev)
     s_w_t = torch.from_numpy(s_w.reshape(-1)).to(dev, z_dtype)
     u_t = torch.from_numpy(u.reshape(-1)).to(dev, z_dtype)
+    corner_matcher = None
+    if backend == "corners":
+        from metrics._corner_correlation import CornerMatcher  # numba loads (~0.6 s) only when it is used
+
+        z_np = np.float32 if z_dtype == torch.float32 else np.float64
+        corner_matcher = CornerMatcher(image, h, w, s_w, u, z_np, threads)
 
     # Columns = (template, angle index) pairs, in template-major order so chunks hold whole templates when possible.
     col_k: list[np.ndarray] = []
@@ -308,9 +374,14 @@ def match_fast(
         col_j.append(ids)
     all_k = np.concatenate(col_k)
     all_j = np.concatenate(col_j)
-    table = _device_table(h, w, angles, dev)
-    flat_t = torch.zeros((k_count, n + 1), dtype=torch.uint8, device=dev)
-    flat_t[:, 1:] = torch.from_numpy(templates.reshape(k_count, n)).to(dev)
+    if corner_matcher is not None:
+        table_np = _int32_table(h, w, angles)
+        flat_np = np.zeros((k_count, n + 1), dtype=np.uint8)
+        flat_np[:, 1:] = templates.reshape(k_count, n)
+    else:
+        table = _device_table(h, w, angles, dev)
+        flat_t = torch.zeros((k_count, n + 1), dtype=torch.uint8, device=dev)
+        flat_t[:, 1:] = torch.from_numpy(templates.reshape(k_count, n)).to(dev)
 
     chunk = max(1, min(len(all_k), _CHUNK_BYTES // (ho * wo * 4)))
     best = np.full(k_count, -np.inf)
@@ -323,19 +394,28 @@ def match_fast(
     for start in bar:
         ck = all_k[start : start + chunk]
         cj = all_j[start : start + chunk]
-        ck_t = torch.from_numpy(ck).to(dev)
-        cj_t = torch.from_numpy(cj).to(dev)
-        rotated = torch.gather(flat_t[ck_t], 1, table[cj_t]).reshape(-1, h, w)
-        if len(ck) < chunk and backend != "fft":  # pad so every call has one shape (oneDNN: one kernel per shape)
-            rotated = torch.cat([rotated, rotated.new_zeros((chunk - len(ck), h, w))])
-        s_t = rotated.reshape(rotated.shape[0], n).sum(1).to(z_dtype)[: len(ck)]
-        z = correlate(image_t, rotated).reshape(rotated.shape[0], -1)[: len(ck)].to(z_dtype)
-        # z = N C - S_t S_w: exact integers; then scaled by Wt / sqrt(S_w (N - S_w)).
-        z.mul_(n).addcmul_(s_t[:, None], s_w_t[None, :], value=-1).mul_(u_t[None, :])
-        vals_t = z.amax(1)
-        inv_t = torch.rsqrt(s_t.double() * (n - s_t.double()))
-        is_const = ((s_t == 0) | (s_t == n)).cpu().numpy()
-        vals = (vals_t.double() * inv_t).cpu().numpy()
+        if corner_matcher is not None:
+            # The corner sums rotate and score every column (best z and its first position) in one pass, with no
+            # torch op on the way (its idle thread pool would spin and look like a busy core to free_cores).
+            z_best, z_pos, s_t_np = corner_matcher(flat_np, table_np, ck, cj)
+            is_const = (s_t_np == 0) | (s_t_np == n)
+            # The scaling as the dense path does it (torch's rsqrt), so that every backend gives the same bits.
+            s_t = torch.from_numpy(s_t_np).double()
+            vals = (torch.from_numpy(z_best) * torch.rsqrt(s_t * (n - s_t))).numpy()
+        else:
+            ck_t = torch.from_numpy(ck).to(dev)
+            cj_t = torch.from_numpy(cj).to(dev)
+            rotated = torch.gather(flat_t[ck_t], 1, table[cj_t]).reshape(-1, h, w)
+            if len(ck) < chunk and backend != "fft":  # pad so every call has one shape (oneDNN: one kernel per shape)
+                rotated = torch.cat([rotated, rotated.new_zeros((chunk - len(ck), h, w))])
+            s_t = rotated.reshape(rotated.shape[0], n).sum(1).to(z_dtype)[: len(ck)]
+            z = correlate(image_t, rotated).reshape(rotated.shape[0], -1)[: len(ck)].to(z_dtype)
+            # z = N C - S_t S_w: exact integers; then scaled by Wt / sqrt(S_w (N - S_w)).
+            z.mul_(n).addcmul_(s_t[:, None], s_w_t[None, :], value=-1).mul_(u_t[None, :])
+            vals_t = z.amax(1)
+            inv_t = torch.rsqrt(s_t.double() * (n - s_t.double()))
+            is_const = ((s_t == 0) | (s_t == n)).cpu().numpy()
+            vals = (vals_t.double() * inv_t).cpu().numpy()
         vals = np.minimum(vals, w_max)  # |R| <= 1; rounding may overshoot by an ulp
         vals[is_const] = w_max  # OpenCV: constant template -> R = 1 everywhere
         np.logical_or.at(constant, ck, is_const)
@@ -350,10 +430,15 @@ def match_fast(
         improve = chunk_best[uniq] > best[uniq]
         uniq, cols = uniq[improve], cols[improve]
         if len(uniq):
-            pos = z[torch.from_numpy(cols).to(dev)].argmax(1).cpu().numpy()
+            if corner_matcher is not None:
+                pos = z_pos[cols]
+            else:
+                pos = z[torch.from_numpy(cols).to(dev)].argmax(1).cpu().numpy()
             pos = np.where(is_const[cols], w_best, pos)
             best[uniq] = chunk_best[uniq]
             best_pos[uniq] = pos
             best_j[uniq] = cj[cols]
+    if corner_matcher is not None:
+        corner_matcher.close()
     y, x = np.divmod(best_pos, wo)
     return Matches(scores=best, x=x, y=y, angle_index=best_j, constant=constant, column_scores=per_column)

@@ -1,9 +1,10 @@
-"""Reference (OpenCV loop) vs fast (batched torch) scene similarity, side by side; prints one JSON line.
+"""Reference (OpenCV loop) vs fast matcher scene similarity, side by side; prints one JSON line.
 
-(a) one 60 x 60 local map x 360 rotations matched in a 200 x 200 map (Eq. 14 for one map), also per map in a
-batch of 100 maps; (b) SS_global with defaults (60 px windows, stride 20, 36 angles) on two 200 x 200 maps;
-(c) as (a) in a 384 x 384 map (the size of the real maps in tests/data/maps), with the correlation backend the cost
-model chose and, for comparison, the FFT path forced.
+(a) one 60 x 60 local map x 360 rotations matched in a 200 x 200 map (Eq. 14 for one map), with the threads the
+matcher picks (``fast_threads``: the cores free when it starts) and with one thread; (b) per map in a batch of 100
+maps; (c) SS_global with defaults (60 px windows, stride 20, 36 angles) on two 200 x 200 maps; (d) (a) again while a
+busy loop (another process) occupies a core, both sides measured under it; (e) as (a) in a 384 x 384 map (the size
+of the real maps in tests/data/maps), with the backend the default chooses and, for comparison, the FFT forced.
 Maps are seeded random boxes. Times are medians of a few runs after two warm-up runs (oneDNN builds and caches its
 int8 kernels over the first calls), in seconds. The machine may be shared, so rerun when figures look noisy.
 Run: ``.venv/bin/python perf/similarity.py``.
@@ -15,6 +16,8 @@ import json
 import os
 import platform
 import statistics
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 
@@ -22,6 +25,8 @@ import numpy as np
 import torch
 
 from metrics import _matching
+from metrics._corner_correlation import free_cores
+from metrics._matching import corner_counts
 from metrics.similarity import LOCAL_ANGLES, global_obstacle_map, ss_global, ss_score
 
 SEED = 20240611
@@ -67,12 +72,26 @@ def main() -> None:
     def one(method: str, device: str = "cpu", batch: np.ndarray = maps[:1]):
         return ss_score(image, batch, angles=LOCAL_ANGLES, method=method, device=device, progress=False)
 
+    angles = tuple(float(a) for a in LOCAL_ANGLES)
+    threads_a = free_cores()
     ref_a, out_ref_a = timed(lambda: one("reference"), 3)
     fast_a, out_fast_a = timed(lambda: one("fast"), 5)
+    fast_a1, out_fast_a1 = timed(lambda: _matching.match_fast(image, maps[:1], angles, threads=1), 5)
     ref_5, out_ref_5 = timed(lambda: one("reference", batch=maps[:5]), 1)
     fast_100, out_fast_100 = timed(lambda: one("fast", batch=maps), 1)
     ref_b, out_ref_b = timed(lambda: ss_global(train, test, method="reference", progress=False), 1)
     fast_b, out_fast_b = timed(lambda: ss_global(train, test, progress=False), 5)
+
+    # (d): a busy loop in another process takes one core; both sides are measured while it runs.
+    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    try:
+        time.sleep(0.5)
+        threads_d = free_cores()
+        ref_d, out_ref_d = timed(lambda: one("reference"), 3)
+        fast_d, out_fast_d = timed(lambda: one("fast"), 5)
+    finally:
+        busy.kill()
+        busy.wait()
 
     def big(method: str):
         return ss_score(image_c, map_c, angles=LOCAL_ANGLES, method=method, progress=False)
@@ -108,15 +127,21 @@ def main() -> None:
             "reference_s": ref_a,
             "fast_s": fast_a,
             "ratio": ref_a / fast_a,
+            "fast_threads": threads_a,
+            "fast_1thread_s": fast_a1,
+            "ratio_1thread": ref_a / fast_a1,
+            "max_abs_error_1thread": float(np.abs(out_fast_a1.scores - out_ref_a.scores).max()),
+            "backend": _matching.select_backend(torch.device("cpu"), image.shape, 60, 60,
+                                                float(corner_counts(maps[:1]).mean())),
             "max_abs_error": float(np.abs(out_fast_a.scores - out_ref_a.scores).max()),
         },
-        "a_batch100": {
+        "b_batch100": {
             "reference_per_map_s": ref_5 / 5,
             "fast_per_map_s": fast_100 / len(maps),
             "ratio": (ref_5 / 5) / (fast_100 / len(maps)),
             "max_abs_error_first5": float(np.abs(out_fast_100.scores[:5] - out_ref_5.scores).max()),
         },
-        "b_ss_global_defaults": {
+        "c_ss_global_defaults": {
             "reference_s": ref_b,
             "fast_s": fast_b,
             "ratio": ref_b / fast_b,
@@ -124,11 +149,19 @@ def main() -> None:
             "ss_global": out_fast_b.score,
             "max_abs_error": float(np.abs(out_fast_b.scores - out_ref_b.scores).max()),
         },
-        "c_one_map_360_rotations_384px": {
+        "d_one_map_busy_core": {
+            "reference_s": ref_d,
+            "fast_s": fast_d,
+            "ratio": ref_d / fast_d,
+            "fast_threads": threads_d,
+            "max_abs_error": float(np.abs(out_fast_d.scores - out_ref_d.scores).max()),
+        },
+        "e_one_map_360_rotations_384px": {
             "reference_s": ref_c,
             "fast_s": fast_c,
             "ratio": ref_c / fast_c,
-            "fast_backend": _matching.select_backend(torch.device("cpu"), image_c.shape, 60, 60),
+            "fast_backend": _matching.select_backend(torch.device("cpu"), image_c.shape, 60, 60,
+                                                     float(corner_counts(map_c).mean())),
             "fft_forced_s": fft_c,
             "fft_forced_ratio": ref_c / fft_c,
             "max_abs_error": float(np.abs(out_fast_c.scores - out_ref_c.scores).max()),

@@ -88,7 +88,7 @@ def test_fft_matches_opencv_and_direct_on_odd_shapes(image_shape, template_shape
     assert np.abs(fft.column_scores - ref).max() <= TOL
     constant = [any(np.ptp(rotate_reference(t, a)) == 0 for a in angles) for t in templates]
     assert fft.constant.tolist() == constant and constant[2]
-    for direct in _matching.correlation_backends(CPU)[:-1]:
+    for direct in [b for b in _matching.correlation_backends(CPU) if b != "fft"]:  # the corner sums too
         assert_identical(
             fft, _matching.match_fast(image, templates, angles, weights, backend=direct, column_scores=True)
         )
@@ -113,9 +113,10 @@ def test_fft_respects_angle_subsets_like_the_direct_path():
     subsets = {0: np.array([0, 5, 35]), 1: np.arange(10, 20)}
     runs = [
         _matching.match_fast(image, templates, angles, columns=subsets.__getitem__, backend=b, column_scores=True)
-        for b in ("fft", DIRECT)
+        for b in ("fft", DIRECT, "corners")
     ]
-    assert_identical(*runs)
+    assert_identical(runs[0], runs[2])
+    assert_identical(runs[0], runs[1])
     assert np.isnan(runs[0].column_scores[0, 1]) and not np.isnan(runs[0].column_scores[0, 5])
 
 
@@ -132,7 +133,8 @@ def test_cost_model_reproduces_the_measured_crossovers():
     assert _matching.select_backend(torch.device("cuda"), (384, 384), 200, 200) == "conv2d"
 
 
-def test_default_backend_switches_to_fft_at_the_crossover_with_identical_results(monkeypatch):
+def test_dense_choice_switches_to_fft_at_the_crossover_with_identical_results(monkeypatch):
+    # Without corner counts (and on devices without the corner sums) the choice is between the dense backends.
     size = 384
     flips = [t for t in range(2, size) if _matching.select_backend(CPU, (size, size), t, t) == "fft"]
     assert flips, f"no crossover for {DIRECT} on {size} px images"
@@ -153,7 +155,8 @@ def test_default_backend_switches_to_fft_at_the_crossover_with_identical_results
     for t, expect_fft in ((crossover - 1, False), (crossover, True)):
         calls.clear()
         templates = image[None, 50 : 50 + t, 70 : 70 + t].copy()
-        auto = _matching.match_fast(image, templates, angles, column_scores=True)
+        chosen = _matching.select_backend(CPU, (size, size), t, t)
+        auto = _matching.match_fast(image, templates, angles, column_scores=True, backend=chosen)
         assert bool(calls) == expect_fft, t
         assert np.abs(auto.column_scores - opencv_loop(image, templates, angles)).max() <= TOL
         other = "fft" if not expect_fft else DIRECT
