@@ -207,7 +207,7 @@ PRESETS: dict[str, dict[str, dict[str, Any]]] = {
             "train_frequency": 4,
             "exploration_fraction": 0.25,
             "total_steps": 300_000,
-            "reward_progress": 0.5,
+            "reward_progress": 2.5,
         },
     },
 }
@@ -218,8 +218,9 @@ returns), the 2.5e-4 learning rate the shipped agent started with, T_max 1,000 s
 suite path, 11.2 m, takes ~750), a shorter epsilon decay, and
 a dense progress reward (``reward_progress``, potential-based shaping on the shortest-path distance to the goal,
 :mod:`benchmark.shaping`; k = 0.1 per metre, a whole path worth about one success). TD3's ``fast`` preset is the
-same recipe on Table I's TD3 (8 envs, fast kernels, both cores, k = 0.5 per metre for its 5x larger rewards, one
-critic update per 4 env steps). Options given next to ``--preset`` override its values."""
+same recipe on Table I's TD3 (8 envs, fast kernels, both cores, k = 2.5 per metre, so that driving at full speed
+towards the goal outweighs its r_step of -0.05 (at k = 0.5 a first run wandered until every episode timed out:
+no success in 75k steps), one critic update per 4 env steps). Options given next to ``--preset`` override its values."""
 
 
 def preset_config(kind: str, preset: str = "table1", **overrides: Any) -> AgentConfig:
