@@ -48,6 +48,7 @@ __all__ = [
     "match",
     "rotate_template",
     "ss_global",
+    "ss_global_many",
     "ss_local",
     "ss_score",
     "visit_weights",
@@ -421,30 +422,65 @@ def ss_global(
     Returns:
         The score, per-window scores, match positions in ``m_train`` and angles, and the window origins.
     """
-    train = _binary(m_train, "m_train", 2)
-    test = _binary(m_test, "m_test", 2)
-    _nonempty(train, "m_train")
-    _nonempty(test, "m_test")
-    win_w, win_h = _pair(window, "window")
-    s_x, s_y = _pair(stride, "stride")
-    if win_h > train.shape[0] or win_w > train.shape[1]:
+    return ss_global_many(m_train, [m_test], window, stride, angles, degenerate=degenerate, method=method,
+                          device=device, coarse=coarse, progress=progress)[0]  # fmt: skip
+
+
+def _windows(test: np.ndarray, name: str, train_shape: tuple[int, int], win_w: int, win_h: int, s_x: int,
+             s_y: int) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Windows T_ij of one test map (Eq. 16), (n, win_h, win_w), and their top-left origins (x, y), (n, 2)."""
+    if win_h > train_shape[0] or win_w > train_shape[1]:
         raise MetricsError(
-            f"window {win_w} x {win_h} px is larger than m_train ({train.shape[1]} x {train.shape[0]} px); "
-            f"use a window of at most {min(train.shape)} px"
+            f"window {win_w} x {win_h} px is larger than m_train ({train_shape[1]} x {train_shape[0]} px); "
+            f"use a window of at most {min(train_shape)} px"
         )
     if win_h > test.shape[0] or win_w > test.shape[1]:
         raise MetricsError(
-            f"window {win_w} x {win_h} px is larger than m_test ({test.shape[1]} x {test.shape[0]} px); "
+            f"window {win_w} x {win_h} px is larger than {name} ({test.shape[1]} x {test.shape[0]} px); "
             f"use a window of at most {min(test.shape)} px"
         )
-    ang = _angles(angles)
-    _choice(method, "method", ("fast", "reference"))
-    _choice(degenerate, "degenerate", ("opencv", "skip"))
     ys = range(0, test.shape[0] - win_h + 1, s_y)
     xs = range(0, test.shape[1] - win_w + 1, s_x)
     origins = np.array([(x, y) for y in ys for x in xs], dtype=np.int64)
-    windows = np.stack([test[y : y + win_h, x : x + win_w] for x, y in origins])
-    found = _run_matcher(train, windows, ang, None, method, _device(device), coarse, progress)
+    return np.stack([test[y : y + win_h, x : x + win_w] for x, y in origins]), origins
+
+
+def ss_global_many(
+    m_train: np.ndarray,
+    m_tests: Sequence[np.ndarray],
+    window: int | tuple[int, int] = 60,
+    stride: int | tuple[int, int] = 20,
+    angles: Iterable[float] = GLOBAL_ANGLES,
+    *,
+    degenerate: Degenerate = "opencv",
+    method: Method = "fast",
+    device: str | torch.device = "cpu",
+    coarse: CoarseSearch | None = None,
+    progress: bool | None = None,
+) -> list[SimilarityResult]:
+    """SS_global(m_train, m_test) (Eqs. 16-17) for each of ``m_tests``, in one matching pass.
+
+    The windows of all test maps are matched in ``m_train`` together: the image statistics, the matcher's set-up
+    and its threads are shared, which is what a similarity matrix over a pool of scenes needs. Each result is the
+    one :func:`ss_global` gives for that pair, to the bit (the matcher's result does not depend on what else is in
+    the batch). Arguments as for :func:`ss_global`; test maps may differ in size.
+    """
+    train = _binary(m_train, "m_train", 2)
+    _nonempty(train, "m_train")
+    tests = [_binary(m, f"m_tests[{i}]" if len(m_tests) > 1 else "m_test", 2) for i, m in enumerate(m_tests)]
+    if not tests:
+        raise MetricsError("m_tests is empty; pass at least one test map")
+    for i, test in enumerate(tests):
+        _nonempty(test, f"m_tests[{i}]" if len(tests) > 1 else "m_test")
+    win_w, win_h = _pair(window, "window")
+    s_x, s_y = _pair(stride, "stride")
+    parts = [_windows(t, f"m_tests[{i}]" if len(tests) > 1 else "m_test", train.shape, win_w, win_h, s_x, s_y)
+             for i, t in enumerate(tests)]  # fmt: skip
+    ang = _angles(angles)
+    _choice(method, "method", ("fast", "reference"))
+    _choice(degenerate, "degenerate", ("opencv", "skip"))
+    found = _run_matcher(train, np.concatenate([w for w, _ in parts]), ang, None, method, _device(device), coarse,
+                         progress)  # fmt: skip
     params = {
         "kind": "ss_global",
         "window": (win_w, win_h),
@@ -454,7 +490,14 @@ def ss_global(
         "method": method,
         "coarse": coarse,
     }
-    return _summary(found, ang, degenerate, False, params, origins)
+    results, start = [], 0
+    for windows, origins in parts:
+        part = slice(start, start + len(windows))
+        start += len(windows)
+        one = _matching.Matches(scores=found.scores[part], x=found.x[part], y=found.y[part],
+                                angle_index=found.angle_index[part], constant=found.constant[part])  # fmt: skip
+        results.append(_summary(one, ang, degenerate, False, params, origins))
+    return results
 
 
 def global_obstacle_map(

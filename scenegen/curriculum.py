@@ -37,7 +37,7 @@ from typing import Any, Literal
 import numpy as np
 from tqdm import tqdm
 
-from metrics.similarity import ss_global
+from metrics.similarity import ss_global_many
 from scenegen.errors import SceneGenerationError, ScenegenError
 from scenegen.export import export_scene, load_grid
 from scenegen.families import generate_scene, get_family
@@ -140,22 +140,31 @@ class SimilarityCache:
 
     def ss_global(self, train: np.ndarray, test: np.ndarray, window: int = 60, stride: int = 20, angle_step: int = 10):
         """SS_global(train, test) (Eqs. 16-17), from the cache when known."""
-        key = f"{grid_hash(train)}:{grid_hash(test)}:{window}:{stride}:{angle_step}"
-        if key in self._values:
-            self.hits += 1
-            return self._values[key]
-        self.misses += 1
-        value = float(
-            ss_global(train, test, window=window, stride=stride, angles=range(angle_step, 361, angle_step)).score
-        )
-        self._values[key] = value
-        try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            with open(self.path, "a") as fh:
-                fh.write(json.dumps({"key": key, "ss_global": value}) + "\n")
-        except OSError:
-            pass  # a read-only cache only costs recomputation
-        return value
+        return self.ss_global_many(train, [test], window, stride, angle_step)[0]
+
+    def ss_global_many(self, train: np.ndarray, tests: Sequence[np.ndarray], window: int = 60, stride: int = 20,
+                       angle_step: int = 10) -> list[float]:  # fmt: skip
+        """SS_global(train, test) for each of ``tests``: the known ones from the cache, the others in one matching
+        pass (:func:`metrics.similarity.ss_global_many`), appended to the cache together."""
+        train_key = grid_hash(train)
+        keys = [f"{train_key}:{grid_hash(t)}:{window}:{stride}:{angle_step}" for t in tests]
+        missing = sorted({k: i for i, k in enumerate(keys) if k not in self._values}.values())
+        self.hits += len(keys) - len(missing)
+        self.misses += len(missing)
+        if missing:
+            results = ss_global_many(train, [tests[i] for i in missing], window=window, stride=stride,
+                                     angles=range(angle_step, 361, angle_step))  # fmt: skip
+            lines = []
+            for i, result in zip(missing, results, strict=True):
+                self._values[keys[i]] = float(result.score)
+                lines.append(json.dumps({"key": keys[i], "ss_global": float(result.score)}) + "\n")
+            try:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+                with open(self.path, "a") as fh:
+                    fh.write("".join(lines))
+            except OSError:
+                pass  # a read-only cache only costs recomputation
+        return [self._values[k] for k in keys]
 
 
 def blocked_share(scene: PoolScene, robot_radius: float = 0.15) -> float:
@@ -172,12 +181,13 @@ def similarity_to(
     reference: PoolScene, pool: Sequence[PoolScene], cache: SimilarityCache, progress: bool = False, **params: int
 ) -> np.ndarray:
     """(N,) SS_global of each pool scene against the reference (the reference is M_train, the scene M_test)."""
-    return np.array(
-        [
-            cache.ss_global(reference.grid, p.grid, **params)
-            for p in tqdm(pool, desc="SS_global", unit="scene", disable=not progress)
-        ]
-    )
+    # One matching pass per batch of scenes (the reference's statistics and the matcher shared); batches keep the
+    # progress bar moving and a killed run's finished batches in the cache.
+    batch = 25
+    values: list[float] = []
+    for start in tqdm(range(0, len(pool), batch), desc="SS_global", unit="batch", disable=not progress):
+        values += cache.ss_global_many(reference.grid, [p.grid for p in pool[start : start + batch]], **params)
+    return np.array(values)
 
 
 def build_curriculum(
@@ -330,9 +340,10 @@ def cover(
     if objective not in ("mean", "worst"):
         raise ScenegenError(f"objective {objective!r} is unknown; use mean or worst")
     cache = cache or SimilarityCache()
+    # One matching pass per pool scene: all test maps' windows against it (its statistics and matcher shared).
     matrix = np.array(
         [
-            [cache.ss_global(p.grid, t.grid, **params) for t in tests]
+            cache.ss_global_many(p.grid, [t.grid for t in tests], **params)
             for p in tqdm(pool, desc="SS_global matrix", unit="scene", disable=not progress)
         ]
     )

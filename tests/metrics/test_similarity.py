@@ -22,6 +22,7 @@ from metrics.similarity import (
     match,
     rotate_template,
     ss_global,
+    ss_global_many,
     ss_local,
     ss_score,
     visit_weights,
@@ -291,3 +292,18 @@ def test_coarse_angle_search_is_close_to_exact_and_never_above_it():
 def test_bad_input_raises_metrics_error_naming_the_problem(call, message):
     with pytest.raises(MetricsError, match=message):
         call()
+
+
+def test_ss_global_many_is_ss_global_pair_by_pair_for_both_methods() -> None:
+    rng = np.random.default_rng(21)
+    train = (rng.random((70, 90)) < 0.1).astype(np.uint8)
+    tests = [(rng.random(shape) < 0.1).astype(np.uint8) for shape in ((60, 60), (80, 64), (64, 100))]
+    tests[1][:] = 0  # every window constant
+    for method in ("fast", "reference"):
+        many = ss_global_many(train, tests, window=30, stride=15, angles=(90, 200, 360), method=method)
+        for test, result in zip(tests, many, strict=True):
+            one = ss_global(train, test, window=30, stride=15, angles=(90, 200, 360), method=method)
+            assert result.score == one.score and np.array_equal(result.scores, one.scores)
+            assert np.array_equal(result.origins, one.origins) and result.n_constant == one.n_constant
+    with pytest.raises(MetricsError, match="m_tests\\[1\\]"):
+        ss_global_many(train, [tests[0], np.zeros((10, 10), np.uint8)], window=30)

@@ -214,3 +214,16 @@ def test_schedule_advances_a_stage_when_the_windowed_success_rate_meets_the_thre
     for _ in range(4):
         schedule.record(True)
     assert schedule.finished and schedule.stage == 2 and schedule.advanced_at == [7, 11]
+
+
+def test_a_batch_gives_every_pair_its_own_value_and_computes_only_what_is_missing(cache: SimilarityCache) -> None:
+    pool = small_pool(4)
+    odd = generate_scene("clutter", {"width_m": 5.0, "height_m": 3.5, "density": 0.05}, seed=9)
+    tests = [p.grid for p in pool] + [rasterize(odd), pool[2].grid]  # another size, and one map twice
+    first = cache.ss_global(pool[0].grid, tests[1])
+    assert cache.misses == 1
+    values = cache.ss_global_many(pool[0].grid, tests)
+    assert values == [ss_global(pool[0].grid, t).score for t in tests]  # to the bit, pair by pair
+    assert values[1] == first and values[5] == values[2]
+    assert (cache.misses, cache.hits) == (1 + 4, 2)  # the known pair and the repeated map are not matched again
+    assert len(cache.path.read_text().splitlines()) == 5
