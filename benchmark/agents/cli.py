@@ -5,8 +5,8 @@
     scenebench train select data/agents/dqn-a --workers 2           # ship the best checkpoint on held-out episodes
 
 Every hyperparameter of :class:`DQNConfig` / :class:`TD3Config` is also an option (``--learning-rate 1e-4``,
-``--max-steps 500``, ...); unset options keep the Table I defaults. Also runnable as
-``python -m benchmark.agents.cli train dqn ...``.
+``--max-steps 500``, ...); unset options keep the Table I defaults, or with ``--resume`` the run's own config.
+Also runnable as ``python -m benchmark.agents.cli train dqn ...``.
 """
 
 from __future__ import annotations
@@ -20,7 +20,8 @@ import typing
 from collections.abc import Sequence
 from pathlib import Path
 
-from benchmark.agents.config import PRESETS, DQNConfig, TD3Config, preset_config
+from benchmark.agents.config import PRESETS, AgentConfigError, DQNConfig, TD3Config, preset_config
+from benchmark.agents.folder import load_config
 
 __all__ = ["main", "register"]
 
@@ -51,7 +52,18 @@ def _add_config_options(parser: argparse.ArgumentParser, cls: type) -> None:
 def _cmd_train(args: argparse.Namespace) -> int:
     cls = DQNConfig if args.algorithm == "dqn" else TD3Config
     values = {f.name: getattr(args, f.name) for f in dataclasses.fields(cls) if getattr(args, f.name) is not None}
-    config = preset_config(args.algorithm, values.pop("preset", "table1"), **values)
+    saved = Path(args.out) / "config.json"
+    if args.resume and saved.exists() and "preset" not in values:
+        # A resumed run starts from its own config, so `--resume --out DIR` is enough (a run started from a preset
+        # would otherwise differ from the Table I defaults); the options given change what they name, and
+        # train_dqn / train_td3 refuse changes outside the resumable fields.
+        own = load_config(Path(args.out))
+        if not isinstance(own, cls):
+            raise AgentConfigError(f"{args.out!r} holds a {type(own).__name__[:-6].upper()} agent; resume it with "
+                                   f"`scenebench train {type(own).__name__[:-6].lower()} --resume --out {args.out}`")
+        config = dataclasses.replace(own, **values)
+    else:
+        config = preset_config(args.algorithm, values.pop("preset", "table1"), **values)
     start = time.perf_counter()
     if args.algorithm == "dqn":
         from benchmark.agents.dqn import train_dqn

@@ -3,6 +3,7 @@ kernels, presets, byte-reproducibility for a given (seed, num_envs, threads), an
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from pathlib import Path
 
@@ -171,3 +172,14 @@ def test_the_critic_with_the_action_folded_into_its_first_convolution_equals_the
     with torch.no_grad():
         proposed = actor(obs)
         assert torch.equal(critic.on_fused(local_map_action(obs, proposed)), critic(obs, proposed))
+
+
+def test_resume_starts_from_the_runs_own_config_so_out_and_resume_are_enough(room_suite, tmp_path):
+    out = train(room_suite, tmp_path / "p", 200, "--preset", "fast", "--num-envs", "2", "--torch-threads", "1")
+    started = load_config(out)
+    # Neither the preset nor its values are repeated: before, this compared against Table I and was refused.
+    assert agents_main(["train", "dqn", "--out", str(out), "--resume", "--steps", "400", "--no-progress"]) == 0
+    resumed = load_config(out)
+    assert resumed == dataclasses.replace(started, total_steps=400)
+    assert torch.load(out / "checkpoints" / "latest.pt", weights_only=True)["global_step"] == 400
+    assert agents_main(["train", "td3", "--out", str(out), "--resume", "--no-progress"]) == 2  # a DQN folder
