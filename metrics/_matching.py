@@ -354,16 +354,17 @@ def match_fast(
     u = np.where(flat, 0.0, wc / np.sqrt(var_w))
     w_best = int(np.argmax(wc))
     w_max = float(wc.flat[w_best])
-    # A copy: callers may pass read-only arrays (loaded maps are), which torch cannot wrap.
-    image_t = torch.from_numpy(np.array(image, order="C")).to(dev)
-    s_w_t = torch.from_numpy(s_w.reshape(-1)).to(dev, z_dtype)
-    u_t = torch.from_numpy(u.reshape(-1)).to(dev, z_dtype)
     corner_matcher = None
     if backend == "corners":
         from metrics._corner_correlation import CornerMatcher  # numba loads (~0.6 s) only when it is used
 
         z_np = np.float32 if z_dtype == torch.float32 else np.float64
         corner_matcher = CornerMatcher(image, h, w, s_w, u, z_np, threads)
+    else:
+        # A copy: callers may pass read-only arrays (loaded maps are), which torch cannot wrap.
+        image_t = torch.from_numpy(np.array(image, order="C")).to(dev)
+        s_w_t = torch.from_numpy(s_w.reshape(-1)).to(dev, z_dtype)
+        u_t = torch.from_numpy(u.reshape(-1)).to(dev, z_dtype)
 
     # Columns = (template, angle index) pairs, in template-major order so chunks hold whole templates when possible.
     col_k: list[np.ndarray] = []
