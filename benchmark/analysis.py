@@ -39,9 +39,12 @@ import contextlib
 import hashlib
 import json
 import math
+import multiprocessing
+import os
 import re
 import tempfile
 from collections.abc import Iterable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -308,10 +311,69 @@ def _logged(run: Path) -> pd.DataFrame:
     return logged
 
 
-def _group_ss(run: Path, logged: pd.DataFrame, m: _Matching, policy: str, scene: str) -> dict[str, Any]:
+def _group_files(run: Path, logged: pd.DataFrame, m: _Matching, policy: str, scene: str) -> tuple[Path, list[Path]]:
+    """The cache file of one (policy, scene) group's SS and the MCAP files it is computed from."""
     rows = logged[(logged["policy"] == policy) & (logged["scene"] == scene)].sort_values("episode")
     files = [run / p for p in rows["mcap"]]
-    return _cached(run / "cache" / "similarity", _digest(m.key, policy, scene, *files), lambda: m.scores(files))
+    return run / "cache" / "similarity" / f"{_digest(m.key, policy, scene, *files)}.json", files
+
+
+def _group_ss(run: Path, logged: pd.DataFrame, m: _Matching, policy: str, scene: str) -> dict[str, Any]:
+    path, files = _group_files(run, logged, m, policy, scene)
+    return _cached(path.parent, path.stem, lambda: m.scores(files))
+
+
+def _store(path: Path, value: dict[str, Any]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(value))
+    tmp.replace(path)  # atomic: a killed run leaves whole cache files or none
+
+
+def _workers(workers: int | None) -> int:
+    if workers is None:
+        return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    if not (isinstance(workers, int) and workers >= 1):
+        raise AnalysisError(f"--workers {workers!r} must be an integer >= 1 (1: match in this process)")
+    return workers
+
+
+def _group_scores_job(m: _Matching, files: list[Path]) -> dict[str, Any]:
+    """One group's SS in a worker process (module level, so that it pickles)."""
+    return m.scores(files)
+
+
+def _fill_group_caches(m: _Matching, jobs: Sequence[tuple[Path, list[Path]]], workers: int, progress: bool) -> None:
+    """Computes the groups of ``jobs`` whose cache file is missing, over ``workers`` processes (1: in this one),
+    largest first so that the last group to finish is a small one; each result is stored as soon as it is done, so
+    a killed run keeps every finished group and the next call resumes from them. Each value is exact whatever the
+    number of workers: a group is matched whole by one process."""
+    missing = {path: files for path, files in jobs if not path.exists()}
+    if not missing:
+        return
+    order = sorted(missing, key=lambda p: (-sum(f.stat().st_size for f in missing[p] if f.exists()), str(p)))
+    bar = tqdm(total=len(order), desc="similarity", unit="group", disable=not progress)
+    if workers <= 1 or len(order) == 1:
+        for path in order:
+            _store(path, m.scores(missing[path]))
+            bar.update(1)
+        bar.close()
+        return
+    # spawn, not fork: the parent may hold torch's and numba's thread pools, which a forked child would inherit
+    # in whatever state they were. Each worker's matcher picks its threads from the cores left free.
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(min(workers, len(order)), mp_context=context) as pool:
+        futures = {pool.submit(_group_scores_job, m, missing[path]): path for path in order}
+        try:
+            for future in as_completed(futures):
+                _store(futures[future], future.result())
+                bar.update(1)
+        except BaseException:
+            for future in futures:
+                future.cancel()
+            raise
+    bar.close()
+
 
 
 def _agent_folder(policy: str) -> Path | None:
@@ -446,6 +508,7 @@ def similarity_for_run(
     seed: int = 0,
     robot_radius: float = 0.15,
     device: str = "cpu",
+    workers: int | None = None,
     progress: bool = True,
 ) -> pd.DataFrame:
     """SS_local, SS_train, SS_global, l1 and l2 per (policy, scene) of a run; writes ``RUN_DIR/similarity.parquet``.
@@ -474,6 +537,8 @@ def similarity_for_run(
         seed: Seed of that draw.
         robot_radius: Radius used to rebuild M_o (it does not enter M_o; kept for SensorFrame), m.
         device: Torch device of the matcher.
+        workers: Processes that match the groups not in the cache yet, one group each at a time (default: the
+            usable cores; 1: in this process). The values do not depend on it.
         progress: Show progress bars.
 
     Returns:
@@ -503,14 +568,15 @@ def similarity_for_run(
         train_logged = _logged(Path(train_run))
         train_groups = set(zip(train_logged["policy"].astype(str), train_logged["scene"].astype(str), strict=True))
 
-    def train_ss(policy: str) -> tuple[dict[str, Any], str]:
+    def train_source(policy: str) -> str:
+        """Where SS_train of ``policy`` comes from (docstring order); decided before any matching, so that a
+        missing SS_train fails at once instead of after the test groups."""
         if suite.name == m.train_scene.rpartition("/")[0] and (policy, train_id) in groups:
-            return _group_ss(run, logged, m, policy, train_id), "run"
+            return "run"
         if (policy, train_id) in train_groups:
-            return _group_ss(Path(train_run), train_logged, m, policy, train_id), "train-run"
+            return "train-run"
         if agent_dir is not None and _is_agent(policy, Path(agent_dir)):
-            record = read_ss_train_file(agent_dir, m.definition())
-            return {**record["score"], "n": record["n_maps"], "n_constant": record["n_constant"]}, "agent-file"
+            return "agent-file"
         hint = "`scenebench similarity ss-train AGENT_DIR` and --agent AGENT_DIR" if _agent_folder(policy) else ""
         raise AnalysisError(
             f"no SS_train for policy {policy}: run {str(run)!r} has no logged episodes of it in the training scene "
@@ -519,11 +585,31 @@ def similarity_for_run(
             f"{train_id} --policy {policy} --out RUN_DIR`){' or ' + hint if hint else ''}"
         )
 
-    train_of = {policy: train_ss(policy) for policy in sorted({p for p, _ in groups})}
+    policies = sorted({p for p, _ in groups})
+    sources = {policy: train_source(policy) for policy in policies}
+    agent_records = {
+        p: read_ss_train_file(agent_dir, m.definition()) for p, src in sources.items() if src == "agent-file"
+    }
+    # Every group SS the table needs is matched up front, over the workers; the lookups below read the cache.
+    jobs = [_group_files(run, logged, m, policy, scene) for policy, scene in groups]
+    jobs += [
+        _group_files(Path(train_run), train_logged, m, p, train_id) for p, src in sources.items() if src == "train-run"
+    ]
+    _fill_group_caches(m, jobs, _workers(workers), progress)
+
+    def train_ss(policy: str) -> dict[str, Any]:
+        if sources[policy] == "run":
+            return _group_ss(run, logged, m, policy, train_id)
+        if sources[policy] == "train-run":
+            return _group_ss(Path(train_run), train_logged, m, policy, train_id)
+        record = agent_records[policy]
+        return {**record["score"], "n": record["n_maps"], "n_constant": record["n_constant"]}
+
+    train_of = {policy: (train_ss(policy), sources[policy]) for policy in policies}
     cache = run / "cache" / "similarity"
     train_grid = m.train_grid
     rows = []
-    for policy, scene in tqdm(groups, desc="similarity", unit="group", disable=not progress):
+    for policy, scene in groups:
         test = _group_ss(run, logged, m, policy, scene)
         train, source = train_of[policy]
         test_grid = np.asarray(suite.scene(scene).map().grid)

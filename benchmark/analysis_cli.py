@@ -47,7 +47,8 @@ def _matching(args: argparse.Namespace) -> dict:
 
 def _cmd_similarity_run(args: argparse.Namespace) -> int:
     table = similarity_for_run(args.run_dir, args.train_scene, args.agent, train_run=args.train_run,
-                               degenerate=args.degenerate, seed=args.seed, **_matching(args))  # fmt: skip
+                               degenerate=args.degenerate, seed=args.seed, workers=args.workers,
+                               **_matching(args))  # fmt: skip
     cols = ["policy", "scene", "ss_local", "ss_local_opencv", "constant_share", "ss_test", "ss_train", "ss_global",
             "l1", "l2", "n_maps"]  # fmt: skip
     print(table[cols].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
@@ -69,6 +70,8 @@ def register_similarity_run(similarity_subparsers: argparse._SubParsersAction) -
     p.add_argument("--degenerate", choices=DEGENERATE_RULES, default=DEGENERATE_DEFAULT,
                    help="constant (e.g. empty) local maps: skip them (default) or score them 1 (OpenCV's rule)")
     p.add_argument("--seed", type=int, default=0, help="seed of the --max-maps draw")
+    p.add_argument("--workers", type=int, default=None,
+                   help="processes matching the (policy, scene) groups (default: the usable cores)")
     p.set_defaults(func=_cmd_similarity_run)
     return p
 

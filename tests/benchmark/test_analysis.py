@@ -33,7 +33,7 @@ from scenegen.cli import register_similarity
 from scenegen.suites import DATA_DIR, load_suite
 
 AGENT = DATA_DIR / "agents" / "dqn-local-map-a"
-FAST = {"angles": tuple(range(30, 361, 30)), "max_maps": 6, "progress": False}
+FAST = {"angles": tuple(range(30, 361, 30)), "max_maps": 6, "progress": False, "workers": 1}
 
 
 @pytest.fixture(scope="module")
@@ -107,6 +107,20 @@ def test_similarity_for_run_matches_ss_score_and_is_cached(tiny_run) -> None:
     coarse = similarity_for_run(tiny_run, "paper12-v0/a", coarse=CoarseSearch(step=3, keep=1), **FAST)
     assert len(list((tiny_run / "cache" / "similarity").glob("*.json"))) > 3  # new parameters, new cache keys
     assert (coarse["ss_test"] <= table["ss_test"] + 1e-9).all()
+
+
+def test_groups_matched_over_worker_processes_give_the_same_table(tiny_run, tmp_path) -> None:
+    serial = similarity_for_run(tiny_run, "paper12-v0/a", **FAST)
+    copy = tmp_path / "copy"
+    shutil.copytree(tiny_run, copy, ignore=shutil.ignore_patterns("cache", "similarity.parquet"))
+    parallel = similarity_for_run(copy, "paper12-v0/a", **{**FAST, "workers": 2})
+    pd.testing.assert_frame_equal(serial, parallel)
+    # the same cache files (same keys, same values) as the serial run wrote
+    names = sorted(p.name for p in (copy / "cache" / "similarity").glob("*.json"))
+    assert names and all((tiny_run / "cache" / "similarity" / n).read_text() == (copy / "cache" / "similarity" / n)
+                         .read_text() for n in names)  # fmt: skip
+    with pytest.raises(AnalysisError, match="--workers 0"):
+        similarity_for_run(copy, "paper12-v0/a", **{**FAST, "workers": 0})
 
 
 def test_similarity_needs_the_training_scene_and_a_suite_scene(tiny_run) -> None:
