@@ -150,6 +150,11 @@ class TD3Config:
     """Clip of the target smoothing noise, fraction of the half range (TD3 paper)."""
     policy_delay: int = 2
     """Critic updates per actor and target update (Table I)."""
+    actor_preactivation_penalty: float = 0.0
+    """lambda of an actor-loss term lambda * mean(u^2) on the actor's pre-Tanh outputs u; 0 is TD3 as the paper uses
+    it. Without it an actor that the young critic pushes towards v = 0 saturates Tanh (u ~ -6, gradient ~1e-5) and
+    never comes back once moving pays (``fast`` preset: the paper's critic learns early that random driving
+    collides)."""
     tau: float = 0.005
     """Soft target update factor (Table I)."""
     batch_size: int = 64
@@ -207,7 +212,9 @@ PRESETS: dict[str, dict[str, dict[str, Any]]] = {
             "train_frequency": 4,
             "exploration_fraction": 0.25,
             "total_steps": 300_000,
-            "reward_progress": 2.5,
+            "reward_progress": 10.0,
+            "start_noise": 0.5,
+            "actor_preactivation_penalty": 0.01,
         },
     },
 }
@@ -218,9 +225,12 @@ returns), the 2.5e-4 learning rate the shipped agent started with, T_max 1,000 s
 suite path, 11.2 m, takes ~750), a shorter epsilon decay, and
 a dense progress reward (``reward_progress``, potential-based shaping on the shortest-path distance to the goal,
 :mod:`benchmark.shaping`; k = 0.1 per metre, a whole path worth about one success). TD3's ``fast`` preset is the
-same recipe on Table I's TD3 (8 envs, fast kernels, both cores, k = 2.5 per metre, so that driving at full speed
-towards the goal outweighs its r_step of -0.05 (at k = 0.5 a first run wandered until every episode timed out:
-no success in 75k steps), one critic update per 4 env steps). Options given next to ``--preset`` override its values."""
+same recipe on Table I's TD3 (8 envs, fast kernels, both cores, one critic update per 4 env steps) with k = 10 per
+metre (driving at full speed towards the goal earns +0.25 a step against r_step -0.05; k = 0.5 and k = 2.5 left
+every episode a timeout after 75k and 100k steps), exploration noise starting at 0.5 instead of 1.0 of the half
+range, and a small penalty on the actor's pre-Tanh outputs (``actor_preactivation_penalty``; without it the actor
+saturated at v = 0 within the first 15k updates' worth of steps and the critic's later dQ/dv > 0 could not move it).
+Options given next to ``--preset`` override its values."""
 
 
 def preset_config(kind: str, preset: str = "table1", **overrides: Any) -> AgentConfig:

@@ -43,6 +43,7 @@ __all__ = [
     "TD3Actor",
     "TD3Critic",
     "init_parameters",
+    "scale_action",
     "to_tensor",
     "use_fast_kernels",
 ]
@@ -236,7 +237,11 @@ class TD3Actor(nn.Module):
         self.head = head(self.encoder.out_features, 2)
 
     def forward(self, obs: Any) -> torch.Tensor:
-        return scale_action(torch.tanh(self.head(self.encoder(obs))))
+        return scale_action(torch.tanh(self.preactivation(obs)))
+
+    def preactivation(self, obs: Any) -> torch.Tensor:
+        """(B, 2) outputs before the Tanh, ``forward(obs) = scale_action(tanh(preactivation(obs)))``."""
+        return self.head(self.encoder(obs))
 
 
 class TD3Critic(nn.Module):

@@ -40,6 +40,7 @@ from benchmark.agents.networks import (
     TD3Critic,
     batch_to_tensors,
     init_parameters,
+    scale_action,
     to_tensor,
     use_fast_kernels,
 )
@@ -216,11 +217,14 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                         # The critic is frozen for the actor's step: its weight gradients were computed and then
                         # zeroed before the next critic step anyway (same numbers, less work).
                         critic1.requires_grad_(False)
-                        proposed = actor(b_obs)
+                        preactivation = actor.preactivation(b_obs)
+                        proposed = scale_action(torch.tanh(preactivation))
                         if fused and config.fast_kernels:
                             actor_loss = -critic1.linear_in_action(b_obs, proposed).mean()
                         else:
                             actor_loss = -critic1(b_obs, proposed).mean()
+                        if config.actor_preactivation_penalty:
+                            actor_loss = actor_loss + config.actor_preactivation_penalty * preactivation.square().mean()
                         actor_optimizer.zero_grad()
                         actor_loss.backward()
                         actor_optimizer.step()
