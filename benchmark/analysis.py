@@ -651,13 +651,8 @@ def complexity_for_run(run_dir: str | Path, robot_radius: float = 0.15) -> pd.Da
         grid, res = np.asarray(occ.grid), float(occ.resolution)
         fixed = suite.scene(scene).episodes()
         used = sorted(set(int(e) for e in episodes.loc[episodes["scene"] == scene, "episode"]))
-        h = grid.shape[0] * res
-
-        def cell(x: float, y: float, shape=grid.shape, h=h, res=res) -> tuple[int, int]:
-            return (min(int((h - y) / res), shape[0] - 1), min(int(x / res), shape[1] - 1))
-
-        starts = [cell(*fixed[e].start[:2]) for e in used]
-        goals = [cell(*fixed[e].goal) for e in used]
+        starts = [occ.world_to_cell(*fixed[e].start[:2]) for e in used]
+        goals = [occ.world_to_cell(*fixed[e].goal) for e in used]
         values = scene_complexity(grid, inflate(grid, robot_radius, res), starts, goals, resolution=res)
         rho = math.ceil(robot_radius / res - 1e-9)  # BARN's footprint reaches rho whole cells beyond the centre cell
         barn = scene_barn_measures(grid, starts, goals, rho)

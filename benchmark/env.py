@@ -166,10 +166,12 @@ class NavEnv(gymnasium.Env):
         if self.max_steps < 1:
             raise WorldError(f"max_steps {self.max_steps!r} must be >= 1")
         self.fixed_episodes = self.suite_scene.episodes()
-        self._grid = self.suite_scene.map().grid
+        self.map = self.suite_scene.map()
+        """The scene's occupancy map (grid, resolution, origin): what the optimal lengths, visit grids, the progress
+        term and renders measure cells on."""
         self._goal_distance: GoalDistance | None = None
         if self.reward_config.progress:
-            self._goal_distance = GoalDistance(self._grid, self.suite_scene.map().resolution, self.world.robot.radius)
+            self._goal_distance = GoalDistance(self.map, self.world.robot.radius)
         self._geodesic = math.inf
         self.log_dir = Path(log_dir) if log_dir is not None else None
         self.log_metadata = {str(k): str(v) for k, v in (log_metadata or {}).items()}
@@ -211,7 +213,8 @@ class NavEnv(gymnasium.Env):
                 )
             self._episode = self.fixed_episodes[int(k)]
         else:
-            drawn = sample_episodes(self._grid, 1, self.np_random, robot_radius=self.world.robot.radius)[0]
+            drawn = sample_episodes(self.map.grid, 1, self.np_random, resolution=self.map.resolution,
+                                    robot_radius=self.world.robot.radius)[0]  # fmt: skip
             self._episode = replace(drawn, index=-1)
         self.world.reset(self._episode.start)
         if self.world.in_contact():
@@ -300,12 +303,12 @@ class NavEnv(gymnasium.Env):
         """Top-down RGB image (H, W, 3) uint8 of the map, the robot (blue) and the goal (green)."""
         if self.render_mode != "rgb_array":
             return None
-        res = 0.05
-        image = np.where(self._grid[..., None] > 0, 0, 255).astype(np.uint8).repeat(3, axis=2)
-        height = self._grid.shape[0] * res
+        res = self.map.resolution
+        image = np.where(self.map.grid[..., None] > 0, 0, 255).astype(np.uint8).repeat(3, axis=2)
 
         def px(x: float, y: float) -> tuple[int, int]:
-            return int(x / res), int((height - y) / res)
+            row, col = self.map.world_to_cell(x, y)
+            return col, row  # OpenCV points are (x, y) = (col, row)
 
         if self._episode is not None:
             cv2.circle(image, px(*self._episode.goal), int(GOAL_TOLERANCE / res), (0, 170, 0), -1)

@@ -20,6 +20,7 @@ from scipy import ndimage
 from scipy.sparse.csgraph import dijkstra
 
 from metrics.paths import grid_graph
+from scenegen.mapio import OccupancyMap
 from scenegen.navigability import inflate
 
 __all__ = ["GoalDistance"]
@@ -29,32 +30,24 @@ class GoalDistance:
     """Shortest-path distances, m, to one goal at a time on a fixed occupancy grid.
 
     Args:
-        grid: (H, W) uint8 occupancy, 1 = obstacle; row 0 is the top row (DESIGN.md section 2).
-        resolution: Metres per pixel.
+        occupancy: The scene's map (grid, resolution and origin; its cells are :meth:`OccupancyMap.world_to_cell`'s).
         robot_radius: Robot radius, m; the grid is inflated by it.
     """
 
-    def __init__(self, grid: np.ndarray, resolution: float, robot_radius: float) -> None:
-        self.free = inflate(np.asarray(grid, dtype=np.uint8), robot_radius, resolution) == 0
-        self.resolution = float(resolution)
-        self.height_m = self.free.shape[0] * self.resolution
+    def __init__(self, occupancy: OccupancyMap, robot_radius: float) -> None:
+        self.map = occupancy
+        self.resolution = float(occupancy.resolution)
+        self.free = inflate(np.asarray(occupancy.grid, dtype=np.uint8), robot_radius, self.resolution) == 0
         self._graph = grid_graph(self.free)  # most of the cost; built once per grid
         # For every cell, the nearest inflated-free cell (itself when free): where a blocked cell reads its value.
         _, nearest = ndimage.distance_transform_edt(~self.free, return_indices=True)
         self._nearest = (nearest[0], nearest[1])
         self.field = np.full(self.free.shape, np.inf)
 
-    def cell(self, x: float, y: float) -> tuple[int, int]:
-        """(row, col) of the pixel holding world point (x, y) m, clamped to the grid."""
-        h, w = self.free.shape
-        row = min(max(int((self.height_m - y) / self.resolution), 0), h - 1)
-        col = min(max(int(x / self.resolution), 0), w - 1)
-        return row, col
-
     def set_goal(self, goal: tuple[float, float]) -> None:
         """Computes the field D of distances to ``goal`` (x, y) m: :attr:`field`, (H, W) float64 metres."""
         h, w = self.free.shape
-        r, c = self.cell(*goal)
+        r, c = self.map.world_to_cell(*goal)
         r, c = int(self._nearest[0][r, c]), int(self._nearest[1][r, c])
         dist = dijkstra(self._graph, indices=r * w + c).reshape(h, w) * self.resolution
         # Every other cell reads the nearest cell the goal can be reached from (a blocked cell at a wall, a pocket
@@ -64,4 +57,4 @@ class GoalDistance:
 
     def __call__(self, x: float, y: float) -> float:
         """D at world point (x, y) m, for the goal of the last :meth:`set_goal` (``inf`` before the first)."""
-        return float(self.field[self.cell(x, y)])
+        return float(self.field[self.map.world_to_cell(x, y)])

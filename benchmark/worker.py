@@ -105,17 +105,14 @@ def _env(task: EpisodeTask, spec: ObservationSpec, slot: int = 0) -> NavEnv:
 def _optimal_length(env: NavEnv, start: tuple[float, ...], goal: tuple[float, ...]) -> float:
     """Shortest path, m, on the robot-inflated grid of the env's scene (graph cached per scene)."""
     key = (env.suite.path, env.suite_scene.id)
-    res = 0.05
+    occupancy = env.map
+    res = occupancy.resolution
     if key not in _CACHE["paths"]:
-        free = inflate(np.asarray(env._grid), env.world.robot.radius, res) == 0
+        free = inflate(np.asarray(occupancy.grid), env.world.robot.radius, res) == 0
         _CACHE["paths"][key] = (free, grid_graph(free))
     free, graph = _CACHE["paths"][key]
-    height = free.shape[0] * res
-
-    def cell(x: float, y: float) -> tuple[int, int]:
-        return (min(int((height - y) / res), free.shape[0] - 1), min(int(x / res), free.shape[1] - 1))
-
-    return float(shortest_path_lengths(free, cell(*start[:2]), np.array([cell(*goal)]), res, graph)[0])
+    goal_cell = np.array([occupancy.world_to_cell(*goal[:2])])
+    return float(shortest_path_lengths(free, occupancy.world_to_cell(*start[:2]), goal_cell, res, graph)[0])
 
 
 def error_row(task: EpisodeTask, message: str) -> dict[str, Any]:

@@ -177,6 +177,25 @@ class OccupancyMap:
         """Height of the map in metres (``H * resolution``)."""
         return self.grid.shape[0] * self.resolution
 
+    def world_to_cell(self, x: float, y: float) -> tuple[int, int]:
+        """``(row, col)`` of the cell holding world point ``(x, y)`` m, clamped to the grid.
+
+        The inverse of :meth:`cell_centers`: cell ``(r, c)`` covers map-frame ``x`` in ``[c R, (c + 1) R)`` and ``y``
+        in ``(H_m - (r + 1) R, H_m - r R]`` (R the resolution, H_m the height in metres), after undoing the origin's
+        shift and yaw. Points outside the map read the nearest border cell, so a pose on the map's edge (or a
+        fraction of a pixel past it) still has a cell.
+        """
+        ox, oy, yaw = self.origin
+        mx, my = x - ox, y - oy
+        if yaw != 0.0:
+            cos_y, sin_y = math.cos(yaw), math.sin(yaw)
+            mx, my = cos_y * mx + sin_y * my, -sin_y * mx + cos_y * my
+        h, w = self.shape
+        # (height_m - y) / R, not H - y / R: the same float expression as every caller used before this method.
+        row = math.floor((h * self.resolution - my) / self.resolution)
+        col = math.floor(mx / self.resolution)
+        return min(max(row, 0), h - 1), min(max(col, 0), w - 1)
+
     def cell_centers(self) -> tuple[np.ndarray, np.ndarray]:
         """World coordinates of every cell centre.
 

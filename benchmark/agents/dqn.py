@@ -135,7 +135,7 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     # The step budget bounds the buffer: transitions never outnumber steps.
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), env.observation_space, (), np.int64)
-    visits = VisitGrid(env.suite_scene.map().grid.shape, env.suite_scene.map().resolution)
+    visits = VisitGrid(env.map)
     outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
     global_step, episode = 0, 0
     if resuming:

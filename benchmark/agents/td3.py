@@ -95,7 +95,7 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     )
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), space, (2,), np.float32)
-    visits = VisitGrid(env.suite_scene.map().grid.shape, env.suite_scene.map().resolution)
+    visits = VisitGrid(env.map)
     outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
     modules = {
         "actor": actor, "critic1": critic1, "critic2": critic2, "actor_target": actor_target,

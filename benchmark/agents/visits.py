@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from scenegen.mapio import OccupancyMap
+
 __all__ = ["VisitGrid"]
 
 
@@ -19,21 +21,17 @@ class VisitGrid:
     """Counts of robot-centre positions per map pixel.
 
     Args:
-        shape: (H, W) pixels of the scene map.
-        resolution: m per pixel.
+        occupancy: The scene's map; the counts have its grid's shape and its cells
+            (:meth:`OccupancyMap.world_to_cell`).
     """
 
-    def __init__(self, shape: tuple[int, int], resolution: float = 0.05) -> None:
-        self.counts = np.zeros(shape, dtype=np.int64)
-        self.resolution = float(resolution)
-        self.height_m = shape[0] * self.resolution
+    def __init__(self, occupancy: OccupancyMap) -> None:
+        self.map = occupancy
+        self.counts = np.zeros(occupancy.shape, dtype=np.int64)
 
     def add(self, x: float, y: float) -> None:
         """Counts one step at world position (x, y) m (clamped to the grid)."""
-        h, w = self.counts.shape
-        row = min(max(int((self.height_m - y) / self.resolution), 0), h - 1)
-        col = min(max(int(x / self.resolution), 0), w - 1)
-        self.counts[row, col] += 1
+        self.counts[self.map.world_to_cell(x, y)] += 1
 
     def save(self, path: Path) -> None:
         """Writes ``counts`` as ``.npy``."""

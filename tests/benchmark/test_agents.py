@@ -26,6 +26,7 @@ from benchmark.agents.visits import VisitGrid
 from benchmark.env import DQN_ACTIONS, NavEnv
 from benchmark.observations import get_observation
 from benchmark.policies import check_policy, load_policy
+from scenegen.mapio import OccupancyMap
 from scenegen.suites import write_suite
 from tests.benchmark.test_world import box_room
 
@@ -186,10 +187,15 @@ def test_resume_may_lengthen_the_episode_limit_and_lower_the_rate_and_records_bo
 
 
 def test_visit_grid_counts_the_robot_centre_pixel_with_row_zero_on_top():
-    grid = VisitGrid((200, 200))
+    grid = VisitGrid(OccupancyMap(np.zeros((200, 200), np.uint8), 0.05, (0.0, 0.0, 0.0)))
     grid.add(0.01, 9.99)
     grid.add(5.0, 0.01)
     assert grid.counts[0, 0] == 1 and grid.counts[199, 100] == 1 and grid.counts.sum() == 2
+    # At 0.1 m/px the same points fall in the cells of a 100 x 100 grid: the grid's resolution, not 0.05 m
+    coarse = VisitGrid(OccupancyMap(np.zeros((100, 100), np.uint8), 0.1, (0.0, 0.0, 0.0)))
+    coarse.add(0.01, 9.99)
+    coarse.add(5.0, 0.01)
+    assert coarse.counts[0, 0] == 1 and coarse.counts[99, 50] == 1
 
 
 def test_config_round_trips_and_rejects_unknown_keys():
@@ -215,7 +221,7 @@ def test_short_dqn_run_writes_every_artefact(dqn_dir):
 
 def test_visit_counts_sum_to_the_number_of_training_steps(dqn_dir, room_suite):
     visits = np.load(dqn_dir / "visits.npy")
-    assert visits.shape == NavEnv(room_suite, "room")._grid.shape and visits.dtype == np.int64
+    assert visits.shape == NavEnv(room_suite, "room").map.shape and visits.dtype == np.int64
     assert int(visits.sum()) == 400
     assert int(visits.sum()) >= sum(int(r["steps"]) for r in read_curve(dqn_dir))
 

@@ -11,6 +11,7 @@ import pytest
 
 from benchmark.env import REWARDS, NavEnv
 from benchmark.shaping import GoalDistance
+from scenegen.mapio import OccupancyMap
 from scenegen.navigability import inflate
 
 RES = 0.05
@@ -46,7 +47,7 @@ def centre(row: int, col: int, height_px: int) -> tuple[float, float]:
 
 def test_on_an_open_grid_the_distance_is_the_octile_distance() -> None:
     grid = np.zeros((30, 40), np.uint8)
-    field = GoalDistance(grid, RES, robot_radius=0.05)
+    field = GoalDistance(OccupancyMap(grid, RES, (0.0, 0.0, 0.0)), robot_radius=0.05)
     field.set_goal(centre(10, 12, 30))
     for row, col in [(10, 12), (10, 30), (25, 12), (20, 35), (2, 2)]:
         dr, dc = abs(row - 10), abs(col - 12)
@@ -60,7 +61,7 @@ def test_obstacles_make_it_the_way_around_as_a_textbook_dijkstra_finds_it() -> N
     grid[5:35, 20] = 1  # a wall between the two halves
     grid[15:26, 5:16] = 0
     grid[15:26, 25:36] = 0  # room around the goal and the point behind the wall
-    field = GoalDistance(grid, RES, robot_radius=0.05)
+    field = GoalDistance(OccupancyMap(grid, RES, (0.0, 0.0, 0.0)), robot_radius=0.05)
     free = inflate(grid, 0.05, RES) == 0
     goal = (20, 30)
     assert free[goal]

@@ -345,6 +345,25 @@ def test_cell_centers_apply_origin_offset_and_yaw() -> None:
     assert xr[1, 3] == pytest.approx(10.0 - 0.5) and yr[1, 3] == pytest.approx(20.0 + 3.5)
 
 
+@pytest.mark.parametrize("origin", [(0.0, 0.0, 0.0), (-3.2, 1.7, 0.0), (10.0, 20.0, math.pi / 2), (0.4, -2.0, -0.7)])
+@pytest.mark.parametrize("resolution", [0.05, 0.1, 0.15])
+def test_world_to_cell_inverts_cell_centers_and_clamps_outside_points(origin, resolution) -> None:
+    m = OccupancyMap(grid=np.zeros((23, 31), dtype=np.uint8), resolution=resolution, origin=origin)
+    x, y = m.cell_centers()
+    rng = np.random.default_rng(1)
+    cells = [(0, 0), (22, 30), (0, 30), (22, 0), *zip(rng.integers(0, 23, 20), rng.integers(0, 31, 20), strict=True)]
+    for r, c in cells:
+        assert m.world_to_cell(x[r, c], y[r, c]) == (r, c)
+        # a point a third of a cell from the centre, in the cell's own frame, stays in the cell
+        yaw = origin[2]
+        dx, dy = 0.33 * resolution, -0.33 * resolution
+        assert m.world_to_cell(x[r, c] + math.cos(yaw) * dx - math.sin(yaw) * dy,
+                               y[r, c] + math.sin(yaw) * dx + math.cos(yaw) * dy) == (r, c)  # fmt: skip
+    far = 100.0
+    corners = {m.world_to_cell(x[0, 0] + sx * far, y[0, 0] + sy * far) for sx in (-1, 1) for sy in (-1, 1)}
+    assert corners <= {(0, 0), (0, 30), (22, 0), (22, 30)}
+
+
 def test_occupancy_map_rejects_bad_fields() -> None:
     with pytest.raises(MapFormatError, match="not binary"):
         OccupancyMap(grid=np.full((2, 2), 3), resolution=0.05, origin=(0, 0, 0))
