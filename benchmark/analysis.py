@@ -76,6 +76,8 @@ from metrics.similarity import (
     ss_score,
     visit_weights,
 )
+from scenegen.errors import MapFormatError
+from scenegen.mapio import OccupancyMap, same_resolution
 from scenegen.navigability import inflate
 from scenegen.suites import Suite, load_suite, write_suite
 
@@ -147,14 +149,22 @@ def sample_steps(poses: np.ndarray, spacing: float) -> np.ndarray:
     return np.flatnonzero(np.concatenate([[True], slot[1:] > slot[:-1]]))
 
 
-def local_obstacle_maps(path: str | Path, spacing: float = 0.25, robot_radius: float = 0.15) -> np.ndarray:
+def local_obstacle_maps(path: str | Path, spacing: float = 0.25, robot_radius: float = 0.15,
+                        resolution: float | None = None) -> np.ndarray:  # fmt: skip
     """M_o of one episode log sampled every ``spacing`` m (module docstring); (N, H, W) uint8, 1 = obstacle.
 
     Logged maps are used where the sampled step has one (channel 0 of a (C, H, W) map); other steps are rebuilt
     from their scan by :class:`LocalMap` at the log's local-map resolution and the logged maps' size (60 x 60 by
-    default).
+    default). ``resolution`` (m/px), when given, is the one the maps are matched at (the training map's): a log whose
+    local maps have another is refused, since Eq. 14 compares pixels.
     """
     log = read_episode(path)
+    if resolution is not None and not math.isclose(log.local_map_resolution, resolution, rel_tol=1e-9):
+        raise AnalysisError(
+            f"{path}: local maps at {log.local_map_resolution!r} m/px, the training map at {resolution!r} m/px; "
+            "SS_local compares pixels, so log the episodes at the training map's resolution or build the training "
+            "scene's suite at the local maps' resolution"
+        )
     steps = sample_steps(log.poses, spacing)
     logged: dict[int, np.ndarray] = {}
     size = (60, 60)
@@ -260,6 +270,8 @@ class _Matching:
     seed: int
     robot_radius: float
     device: str
+    resolution: float
+    """m/px of the training map (local maps must have it; not in the key: the map's bytes and the maps are)."""
 
     @property
     def key(self) -> str:
@@ -278,7 +290,8 @@ class _Matching:
                 "weights_sha256": None if self.weights is None else _digest(self.weights)}  # fmt: skip
 
     def scores(self, files: Sequence[Path]) -> dict[str, Any]:
-        maps = np.concatenate([local_obstacle_maps(f, self.spacing, self.robot_radius) for f in files])
+        maps = np.concatenate([local_obstacle_maps(f, self.spacing, self.robot_radius, self.resolution)
+                               for f in files])  # fmt: skip
         if self.max_maps is not None and len(maps) > self.max_maps:
             pick = np.sort(np.random.default_rng(self.seed).choice(len(maps), self.max_maps, replace=False))
             maps = maps[pick]
@@ -294,13 +307,14 @@ def _matching(train_scene: str, agent_dir, spacing, n_max, style, angles, coarse
         raise AnalysisError(f"max_maps {max_maps} must be >= 1 or None")
     suite_name, scene_id = _split_scene(train_scene)
     try:
-        train_grid = np.asarray(load_suite(suite_name).scene(scene_id).map().grid)
+        train_map = load_suite(suite_name).scene(scene_id).map()
+        train_grid = np.asarray(train_map.grid)
     except ScenebenchError as err:
         raise AnalysisError(f"--train-scene {train_scene!r}: {err}") from None
     weights, n_max_used = _weights(agent_dir, train_grid.shape, n_max)
     return _Matching(str(train_scene), train_grid, global_obstacle_map(train_grid, style=style), weights, n_max_used,
                      float(spacing), style, tuple(float(a) for a in angles), coarse, max_maps, seed, robot_radius,
-                     device)  # fmt: skip
+                     device, float(train_map.resolution))  # fmt: skip
 
 
 def _logged(run: Path) -> pd.DataFrame:
@@ -374,6 +388,11 @@ def _fill_group_caches(m: _Matching, jobs: Sequence[tuple[Path, list[Path]]], wo
             raise
     bar.close()
 
+
+
+def _same_suite(a: Suite, b: Suite) -> bool:
+    """The same suite, whether it was named or given as a folder (a copy elsewhere is another suite)."""
+    return Path(a.path).resolve() == Path(b.path).resolve()
 
 
 def _agent_folder(policy: str) -> Path | None:
@@ -556,13 +575,14 @@ def similarity_for_run(
     _check_degenerate(degenerate)
     suite = _manifest_suite(run)
     m = _matching(train_scene, agent_dir, spacing, n_max, style, angles, coarse, max_maps, seed, robot_radius, device)
-    _, train_id = _split_scene(train_scene)
+    train_suite_name, train_id = _split_scene(train_scene)
+    train_home = load_suite(train_suite_name)  # loads (so _matching has checked it); a name or a folder
     logged = _logged(run)
     groups = sorted({(str(p), str(s)) for p, s in zip(logged["policy"], logged["scene"], strict=True)})
     train_logged, train_groups = None, set()
     if train_run is not None:
         train_suite = _manifest_suite(Path(train_run))
-        if f"{train_suite.name}/{train_id}" != str(train_scene):
+        if not _same_suite(train_suite, train_home):
             raise AnalysisError(f"--train-run {str(train_run)!r} ran suite {train_suite.name}, the training scene "
                                 f"is {train_scene}; give a run of that suite")  # fmt: skip
         train_logged = _logged(Path(train_run))
@@ -571,7 +591,7 @@ def similarity_for_run(
     def train_source(policy: str) -> str:
         """Where SS_train of ``policy`` comes from (docstring order); decided before any matching, so that a
         missing SS_train fails at once instead of after the test groups."""
-        if suite.name == m.train_scene.rpartition("/")[0] and (policy, train_id) in groups:
+        if _same_suite(suite, train_home) and (policy, train_id) in groups:
             return "run"
         if (policy, train_id) in train_groups:
             return "train-run"
@@ -590,6 +610,13 @@ def similarity_for_run(
     agent_records = {
         p: read_ss_train_file(agent_dir, m.definition()) for p, src in sources.items() if src == "agent-file"
     }
+    test_maps = {scene: suite.scene(scene).map() for scene in sorted({s for _, s in groups})}
+    train_map = OccupancyMap(m.train_grid, m.resolution, (0.0, 0.0, 0.0))
+    for scene, test_map in test_maps.items():  # SS_global, l1 and l2 compare pixels of the two maps
+        try:
+            same_resolution(train_map, test_map, f"scene {scene} of {suite.name} against {train_scene}")
+        except MapFormatError as err:
+            raise AnalysisError(str(err)) from None
     # Every group SS the table needs is matched up front, over the workers; the lookups below read the cache.
     jobs = [_group_files(run, logged, m, policy, scene) for policy, scene in groups]
     jobs += [
@@ -612,7 +639,7 @@ def similarity_for_run(
     for policy, scene in groups:
         test = _group_ss(run, logged, m, policy, scene)
         train, source = train_of[policy]
-        test_grid = np.asarray(suite.scene(scene).map().grid)
+        test_grid = np.asarray(test_maps[scene].grid)
         glob = _cached(cache, _digest("global", CACHE_VERSION, train_grid, test_grid),
                        lambda g=test_grid: {"score": ss_global(train_grid, g, angles=GLOBAL_ANGLES, device=device,
                                                                progress=False).score})  # fmt: skip

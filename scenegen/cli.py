@@ -11,9 +11,9 @@ from typing import Any
 from tqdm import tqdm
 
 from scenegen.errors import ConfigError, ScenegenError
-from scenegen.export import export_scene, load_grid, load_scene
+from scenegen.export import export_scene, load_grid, load_occupancy, load_scene
 from scenegen.families import family_ids, generate_scene, get_family
-from scenegen.mapio import load_map
+from scenegen.mapio import load_map, resample, same_resolution
 from scenegen.raster import rasterize
 from scenegen.render import write_montage
 from scenegen.suites import SUITES, build_suite, get_suite_spec, load_suite, suite_dir, summarize_scene
@@ -195,16 +195,23 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 # -- similarity (lives here because it reads maps with scenegen's loaders; the numerics are metrics') ----------
 def _cmd_similarity_global(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from metrics.errors import MetricsError
     from metrics.similarity import ss_global
 
     if args.angle_step < 1 or 360 % args.angle_step:
         raise MetricsError(f"--angle-step {args.angle_step} must divide 360 (1, 2, 5, 10, ...)")
-    train, test = load_grid(args.train), load_grid(args.test)
+    train, test = load_occupancy(args.train), load_occupancy(args.test)
+    if args.resample and train.resolution != test.resolution:
+        # the finer map goes to the coarser one's resolution (a coarse cell cannot be split without inventing detail)
+        coarse = max(train.resolution, test.resolution)
+        train, test = resample(train, coarse), resample(test, coarse)
+    same_resolution(train, test, f"similarity global {args.train} {args.test}")
     start = time.perf_counter()
     result = ss_global(
-        train,
-        test,
+        np.asarray(train.grid),
+        np.asarray(test.grid),
         window=args.window,
         stride=args.stride,
         angles=range(args.angle_step, 361, args.angle_step),
@@ -212,6 +219,7 @@ def _cmd_similarity_global(args: argparse.Namespace) -> int:
     )
     out = {
         "ss_global": result.score,
+        "resolution": train.resolution,
         "n_windows": result.n_templates,
         "n_constant": result.n_constant,
         "seconds": round(time.perf_counter() - start, 4),
@@ -289,6 +297,8 @@ def register_similarity(sub: argparse._SubParsersAction) -> argparse._SubParsers
     glob.add_argument("--stride", type=int, default=20, help="window stride, px (default 20)")
     glob.add_argument("--angle-step", type=int, default=10, help="rotation step, degrees (default 10)")
     glob.add_argument("--method", choices=("fast", "reference"), default="fast")
+    glob.add_argument("--resample", action="store_true",
+                      help="maps of different resolutions: resample the finer to the coarser (default: refuse)")
     glob.add_argument("--json", action="store_true", help="print one JSON object")
     glob.set_defaults(func=_cmd_similarity_global)
     loc = sim.add_parser("local", help="SS of local obstacle maps against a training map (Eq. 14)")

@@ -8,12 +8,12 @@ from pathlib import Path
 import numpy as np
 
 from scenegen.errors import SceneFormatError, ScenegenError
-from scenegen.mapio import load_map, save_map
+from scenegen.mapio import OccupancyMap, load_map, save_map
 from scenegen.raster import DEFAULT_RESOLUTION, rasterize
 from scenegen.scene import Scene, scene_from_json, scene_to_json
 from scenegen.urdf import write_urdf
 
-__all__ = ["export_scene", "load_grid", "load_scene", "scene_json_path"]
+__all__ = ["export_scene", "load_grid", "load_occupancy", "load_scene", "scene_json_path"]
 
 
 def export_scene(scene: Scene, folder: str | os.PathLike[str], resolution: float = DEFAULT_RESOLUTION) -> Path:
@@ -70,10 +70,15 @@ def load_scene(path: str | os.PathLike[str]) -> Scene:
     return scene_from_json(text, source=str(p))
 
 
-def load_grid(path: str | os.PathLike[str]) -> np.ndarray:
-    """The occupancy grid (H, W) uint8, 1 = obstacle, of a map_server YAML, a PNG/PGM image, a scene folder or a
-    ``scene.json`` (rasterised at 0.05 m/px when no map file is next to it)."""
+def load_occupancy(path: str | os.PathLike[str]) -> OccupancyMap:
+    """The occupancy map (grid, resolution, origin) of a map_server YAML, a PNG/PGM image (0.05 m/px), a scene
+    folder or a ``scene.json`` (rasterised at 0.05 m/px, origin 0, when no map file is next to it)."""
     p = Path(path)
     if p.suffix == ".json" or (p.is_dir() and not (p / "map.yaml").exists() and (p / "scene.json").exists()):
-        return rasterize(load_scene(p))
-    return np.asarray(load_map(p).grid)
+        return OccupancyMap(rasterize(load_scene(p)), DEFAULT_RESOLUTION, (0.0, 0.0, 0.0))
+    return load_map(p)
+
+
+def load_grid(path: str | os.PathLike[str]) -> np.ndarray:
+    """The occupancy grid (H, W) uint8, 1 = obstacle, of :func:`load_occupancy` (resolution dropped)."""
+    return np.asarray(load_occupancy(path).grid)

@@ -70,11 +70,14 @@ __all__ = [
     "PNG_UNKNOWN",
     "OccupancyMap",
     "load_map",
+    "resample",
+    "same_resolution",
     "save_map",
 ]
 
 DEFAULT_RESOLUTION = 0.05
-"""Resolution in m/px of a bare image and the default of :func:`save_map`."""
+"""The project's resolution, m/px: of rasterised scenes (a 10 m scene is 200 x 200), of a bare image, the default of
+:func:`save_map`, and the local map's R (paper Sec. IV-C). Defined here only; other modules import it."""
 DEFAULT_OCCUPIED_THRESH = 0.65
 """map_server ``occupied_thresh`` written by :func:`save_map` and assumed for a bare image."""
 DEFAULT_FREE_THRESH = 0.196
@@ -215,6 +218,61 @@ class OccupancyMap:
             return mx + ox, my + oy
         cos_y, sin_y = math.cos(yaw), math.sin(yaw)
         return ox + cos_y * mx - sin_y * my, oy + sin_y * mx + cos_y * my
+
+
+def resample(occupancy: OccupancyMap, resolution: float) -> OccupancyMap:
+    """The map at ``resolution`` m/px over the same area, anchored at the origin (the lower-left corner).
+
+    The new grid has ``ceil(W R / resolution)`` columns and as many rows by the same rule, counted from the origin, so
+    where the sizes do not divide evenly the last row and column reach past the old map's top and right edges (that
+    part counts as free). The rule is conservative for navigation: a new cell is an obstacle when it overlaps an
+    obstacle cell by any positive area, so a one-pixel wall stays a wall at a coarser resolution; at a finer one this
+    is the old cell holding the new cell's centre. Unknown cells follow the same rule. The same resolution returns
+    ``occupancy`` itself.
+
+    Raises:
+        MapFormatError: ``resolution`` is not a positive number of m/px.
+    """
+    res = _positive_float(resolution, "resolution", "resample")
+    if res == occupancy.resolution:
+        return occupancy
+    ratio = res / occupancy.resolution  # old cells per new cell
+    h, w = occupancy.shape
+    new_h, new_w = (max(1, math.ceil(n / ratio - 1e-9)) for n in (h, w))
+
+    def spans(count: int, limit: int) -> tuple[np.ndarray, np.ndarray]:
+        # new cell t covers old cells [lo, hi): those it overlaps by a positive length (1e-9 cell of slack)
+        t = np.arange(count, dtype=np.float64)
+        lo = np.clip(np.floor(t * ratio + 1e-9), 0, limit).astype(np.int64)
+        hi = np.clip(np.ceil((t + 1) * ratio - 1e-9), 0, limit).astype(np.int64)
+        return lo, np.maximum(hi, lo)
+
+    (r0, r1), (c0, c1) = spans(new_h, h), spans(new_w, w)
+
+    def layer(values: np.ndarray) -> np.ndarray:
+        # rows from the bottom (the origin's side), then any obstacle per block from an integral image
+        up = np.asarray(values, dtype=np.int64)[::-1]
+        table = np.zeros((h + 1, w + 1), np.int64)
+        table[1:, 1:] = up.cumsum(0).cumsum(1)
+        count = table[r1][:, c1] - table[r0][:, c1] - table[r1][:, c0] + table[r0][:, c0]
+        return np.ascontiguousarray((count > 0)[::-1], dtype=np.uint8)
+
+    unknown = None if occupancy.unknown is None else layer(occupancy.unknown) != 0
+    return OccupancyMap(layer(occupancy.grid), res, occupancy.origin, unknown)
+
+
+def same_resolution(a: OccupancyMap, b: OccupancyMap, what: str) -> None:
+    """Refuses to compare two maps pixel by pixel when their cells have different sizes.
+
+    Raises:
+        MapFormatError: naming both resolutions and the fix (:func:`resample` one map to the other's resolution).
+    """
+    if not math.isclose(a.resolution, b.resolution, rel_tol=1e-9, abs_tol=0.0):
+        raise MapFormatError(
+            f"{what}: the maps have different resolutions ({a.resolution!r} and {b.resolution!r} m/px), so their "
+            f"pixels are not the same size; resample one to the other's resolution first "
+            f"(scenegen.mapio.resample, or --resample on the command line)"
+        )
 
 
 def load_map(path: str | os.PathLike[str], *, unknown_as: Literal["free", "occupied"] = "free") -> OccupancyMap:

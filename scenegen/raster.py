@@ -13,12 +13,11 @@ import math
 import numpy as np
 import shapely
 
+from scenegen.mapio import DEFAULT_RESOLUTION
 from scenegen.scene import CIRCLE_KINDS, Obstacle, Scene
 
 __all__ = ["DEFAULT_RESOLUTION", "grid_shape", "pixel_centers", "rasterize"]
 
-DEFAULT_RESOLUTION = 0.05
-"""Grid resolution, m/px (a 10 m scene is 200 x 200)."""
 
 
 def grid_shape(width_m: float, height_m: float, resolution: float = DEFAULT_RESOLUTION) -> tuple[int, int]:

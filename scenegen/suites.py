@@ -32,7 +32,7 @@ from scenegen.episodes import Episode, episodes_from_json, episodes_to_json, sam
 from scenegen.errors import ScenegenError, SuiteError
 from scenegen.export import export_scene, load_scene
 from scenegen.families import generate_scene, get_family
-from scenegen.mapio import OccupancyMap, load_map
+from scenegen.mapio import DEFAULT_RESOLUTION, OccupancyMap, load_map
 from scenegen.scene import Scene
 
 __all__ = [
@@ -212,17 +212,24 @@ def build_scene(spec: SceneSpec, suite: SuiteSpec, out: Path) -> tuple[Scene, li
 
 
 def write_scene_with_episodes(
-    scene: Scene, out: Path, count: int, rng_seed: list[int], robot_radius: float = 0.15
+    scene: Scene,
+    out: Path,
+    count: int,
+    rng_seed: list[int],
+    robot_radius: float = 0.15,
+    resolution: float = DEFAULT_RESOLUTION,
 ) -> list[Episode]:
-    """Exports ``scene`` into ``out`` and writes ``count`` fixed episodes drawn from ``default_rng(rng_seed)``."""
-    export_scene(scene, out)
-    grid = load_map(out / "map.yaml").grid
+    """Exports ``scene`` into ``out`` with its map at ``resolution`` m/px and writes ``count`` fixed episodes drawn
+    from ``default_rng(rng_seed)`` on that map."""
+    export_scene(scene, out, resolution)
+    occupancy = load_map(out / "map.yaml")
     params = {"robot_radius": robot_radius, "margin": 0.05, "min_distance": 1.0, "rng": list(rng_seed)}
     episodes = sample_episodes(
-        grid,
+        occupancy.grid,
         count,
         np.random.default_rng(rng_seed),
         height_m=scene.height_m,
+        resolution=occupancy.resolution,
         robot_radius=robot_radius,
         margin=0.05,
         min_distance=1.0,
@@ -252,10 +259,12 @@ def write_suite(
     seed: int = 0,
     robot_radius: float = 0.15,
     description: str = "",
+    resolution: float = DEFAULT_RESOLUTION,
 ) -> Path:
     """Writes a suite of your own scenes (hand-built, generated or from maps) that :func:`load_suite` opens.
 
-    Episodes of the i-th scene are drawn from ``numpy.random.default_rng([seed, i, 1])``.
+    Episodes of the i-th scene are drawn from ``numpy.random.default_rng([seed, i, 1])``; the scenes' maps are
+    rasterised at ``resolution`` m/px (everything downstream reads it from ``map.yaml``).
 
     Returns:
         The suite folder.
@@ -277,7 +286,7 @@ def write_suite(
     for i, scene in enumerate(scenes):
         scene_out = out / "scenes" / scene.id
         try:
-            write_scene_with_episodes(scene, scene_out, episodes_per_scene, [seed, i, 1], robot_radius)
+            write_scene_with_episodes(scene, scene_out, episodes_per_scene, [seed, i, 1], robot_radius, resolution)
         except OSError as err:
             raise SuiteError(
                 f"cannot write suite folder {str(out)!r} ({err.strerror}); choose a writable folder"

@@ -13,7 +13,7 @@ import yaml
 
 from metrics.errors import ScenebenchError
 from scenegen.errors import MapFormatError
-from scenegen.mapio import OccupancyMap, load_map, save_map
+from scenegen.mapio import OccupancyMap, load_map, resample, same_resolution, save_map
 
 MAPS = Path(__file__).resolve().parents[1] / "data" / "maps"  # real map_server maps (README there)
 
@@ -362,6 +362,41 @@ def test_world_to_cell_inverts_cell_centers_and_clamps_outside_points(origin, re
     far = 100.0
     corners = {m.world_to_cell(x[0, 0] + sx * far, y[0, 0] + sy * far) for sx in (-1, 1) for sy in (-1, 1)}
     assert corners <= {(0, 0), (0, 30), (22, 0), (22, 30)}
+
+
+def test_resample_keeps_thin_walls_when_coarser_and_copies_cells_when_finer() -> None:
+    grid = np.zeros((30, 30), dtype=np.uint8)
+    grid[:, 14] = 1  # a one-pixel wall at 0.05 m/px, x in [0.70, 0.75) m
+    grid[3, 3] = 1  # a single obstacle pixel
+    m = OccupancyMap(grid, 0.05, (1.0, 2.0, 0.0))
+    coarse = resample(m, 0.15)
+    assert coarse.shape == (10, 10) and coarse.resolution == 0.15 and coarse.origin == m.origin
+    # the wall lies in coarse column 4 ([0.60, 0.75) m) and the pixel in cell (1, 1): both survive, nothing else
+    expected = np.zeros((10, 10), np.uint8)
+    expected[:, 4] = 1
+    expected[1, 1] = 1
+    np.testing.assert_array_equal(coarse.grid, expected)
+    # back to 0.05: every coarse cell becomes its 3 x 3 block (the centre of each fine cell lies in it)
+    fine = resample(coarse, 0.05)
+    np.testing.assert_array_equal(fine.grid, np.kron(expected, np.ones((3, 3), np.uint8)))
+    assert resample(m, 0.05) is m
+    # a non-integer ratio: 0.05 -> 0.07 m/px, each coarse cell is an obstacle iff it overlaps an obstacle pixel
+    # (22 cells reach 1.54 m from the origin, past the 1.5 m map; rows are counted from the bottom, like y)
+    odd = resample(m, 0.07)
+    assert odd.shape == (22, 22)
+    for r in range(22):
+        for c in range(22):
+            x0, x1, y0, y1 = c * 0.07, (c + 1) * 0.07, (21 - r) * 0.07, (22 - r) * 0.07  # from the origin, m
+            cols = [k for k in range(30) if k * 0.05 < x1 - 1e-9 and (k + 1) * 0.05 > x0 + 1e-9]
+            rows = [29 - k for k in range(30) if k * 0.05 < y1 - 1e-9 and (k + 1) * 0.05 > y0 + 1e-9]
+            assert odd.grid[r, c] == int(grid[np.ix_(rows, cols)].any()), (r, c)
+    # a world point keeps its obstacle: the wall pixel's centre is in an obstacle cell at every resolution
+    wall_x, wall_y = m.cell_centers()[0][5, 14], m.cell_centers()[1][5, 14]
+    assert all(resample(m, r).grid[resample(m, r).world_to_cell(wall_x, wall_y)] == 1 for r in (0.03, 0.07, 0.1, 0.2))
+    with pytest.raises(MapFormatError, match="resolution"):
+        resample(m, 0.0)
+    with pytest.raises(MapFormatError, match=r"0\.05 and 0\.15 m/px"):
+        same_resolution(m, coarse, "test")
 
 
 def test_occupancy_map_rejects_bad_fields() -> None:

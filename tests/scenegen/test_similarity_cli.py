@@ -10,7 +10,8 @@ import pytest
 
 from metrics.similarity import global_obstacle_map, ss_global, ss_score
 from scenebench_cli import main
-from scenegen.export import load_grid
+from scenegen.export import load_grid, load_occupancy
+from scenegen.mapio import resample, save_map
 from scenegen.suites import DATA_DIR
 
 SCENES = DATA_DIR / "suites" / "paper12-v0" / "scenes"
@@ -44,7 +45,8 @@ def test_fast_ss_score_equals_the_opencv_reference_on_local_maps_of_shipped_scen
 
 def test_similarity_global_json_reports_the_library_result(capsys: pytest.CaptureFixture[str]) -> None:
     out = run_json(capsys, ["similarity", "global", str(SCENES / "a"), str(SCENES / "b" / "map.yaml"), "--json"])
-    assert set(out) == {"ss_global", "n_windows", "n_constant", "seconds"}
+    assert set(out) == {"ss_global", "resolution", "n_windows", "n_constant", "seconds"}
+    assert out["resolution"] == 0.05
     expected = ss_global(load_grid(SCENES / "a"), load_grid(SCENES / "b"))
     assert out["ss_global"] == pytest.approx(expected.score, abs=1e-12)
     assert out["n_windows"] == 64  # ((200 - 60) / 20 + 1)^2 windows of a 200 x 200 map
@@ -61,6 +63,22 @@ def test_similarity_global_accepts_a_real_map_server_map(capsys: pytest.CaptureF
         ["similarity", "global", str(SHARED_MAPS / "tb3_world.yaml"), str(SCENES / "c" / "map.png"), "--json"],
     )
     assert 0.0 <= out["ss_global"] <= 1.0 and out["n_windows"] == 64
+
+
+def test_similarity_global_refuses_maps_of_different_resolutions_unless_resampled(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    fine = load_occupancy(SCENES / "a")
+    coarse = resample(load_occupancy(SCENES / "b"), 0.1)  # scene b at 0.1 m/px: 100 x 100 cells over the same 10 m
+    assert coarse.shape == (100, 100)
+    save_map(coarse.grid, tmp_path / "b_coarse.yaml", resolution=0.1)
+    argv = ["similarity", "global", str(SCENES / "a"), str(tmp_path / "b_coarse.yaml"), "--json"]
+    assert main(argv) != 0
+    err = capsys.readouterr().err
+    assert "0.05" in err and "0.1" in err and "--resample" in err
+    out = run_json(capsys, [*argv, "--resample"])
+    expected = ss_global(np.asarray(resample(fine, 0.1).grid), np.asarray(coarse.grid))
+    assert out["resolution"] == 0.1 and out["ss_global"] == pytest.approx(expected.score, abs=1e-12)
 
 
 def test_similarity_local_json_with_and_without_weights(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
