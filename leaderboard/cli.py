@@ -50,12 +50,8 @@ def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: boo
     with tempfile.TemporaryDirectory(prefix="scenebench-submit-") as scratch:
         data, manifest = read_submission(path, Path(scratch))
     sid = store.add_submission(manifest, data, protocol)
-    if evaluate:
-        with store.connect(write=True) as conn:
-            claimed = conn.execute("UPDATE submissions SET status = 'running' WHERE id = ? AND status = 'queued'",
-                                   (sid,)).rowcount  # fmt: skip
-        if claimed:
-            evaluate_in_process(store, sid, load_secret(), trusted_code=trusted_code)
+    if evaluate and store.claim(sid):
+        evaluate_in_process(store, sid, load_secret(), trusted_code=trusted_code)
     return store.submission(sid)
 
 

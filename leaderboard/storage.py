@@ -235,11 +235,20 @@ class Store:
 
     def claim_next(self) -> int | None:
         """Marks the oldest queued submission ``running`` and returns its id (atomic across processes)."""
+        return self._claim("(SELECT id FROM submissions WHERE status = 'queued' ORDER BY id LIMIT 1)", ())
+
+    def claim(self, submission_id: int) -> bool:
+        """Marks submission ``submission_id`` ``running`` if it is still queued; whether this call claimed it (atomic
+        across processes: of two callers, one gets True)."""
+        return self._claim("?", (submission_id,)) is not None
+
+    def _claim(self, which: str, params: tuple[Any, ...]) -> int | None:
+        # The one statement that starts an evaluation: status and started_at change together.
         with self.connect(write=True) as conn:
             row = conn.execute(
-                "UPDATE submissions SET status = 'running', started_at = ? WHERE id ="
-                " (SELECT id FROM submissions WHERE status = 'queued' ORDER BY id LIMIT 1) RETURNING id",
-                (time.time(),),
+                f"UPDATE submissions SET status = 'running', started_at = ? WHERE id = {which} AND status = 'queued'"
+                " RETURNING id",
+                (time.time(), *params),
             ).fetchone()
         return int(row["id"]) if row else None
 

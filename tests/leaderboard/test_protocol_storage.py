@@ -7,6 +7,7 @@ import io
 import json
 import sqlite3
 import threading
+import time
 
 import pytest
 
@@ -79,6 +80,23 @@ def test_concurrent_writers_lose_nothing_and_tokens_are_hashed(tmp_path):
     assert token.encode() not in raw and hash_token(token).encode() in raw
     claimed = {store.claim_next() for _ in range(80)}
     assert len(claimed) == 80 and store.claim_next() is None
+
+
+def test_claiming_one_submission_sets_running_and_started_at_once(tmp_path):
+    store = Store(tmp_path / "lb.sqlite")
+    sid = store.add_submission(parse_manifest(manifest("one")), b"data", "leaderboard-test")
+    assert store.submission(sid)["started_at"] is None
+    before = time.time()
+    results: list[bool] = []
+    threads = [threading.Thread(target=lambda: results.append(store.claim(sid))) for _ in range(6)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert sorted(results) == [False] * 5 + [True]  # one caller wins
+    record = store.submission(sid)
+    assert record["status"] == "running" and before <= record["started_at"] <= time.time()
+    assert store.claim_next() is None and not store.claim(sid)
 
 
 def test_exports_are_valid_csv_and_json(tmp_path):
