@@ -361,7 +361,7 @@ def _sandbox_main(conn: Any, spec: str, kwargs: Mapping[str, Any], workdir: str,
     _drop_tracker()
     _preload_codecs()
     enter_sandbox(Path(workdir), limits, uid, hide, isolation)
-    process._serve(conn, spec, kwargs)
+    process.serve_policy(conn, spec, kwargs)
 
 
 def _drop_tracker() -> None:

@@ -18,7 +18,7 @@ import numpy as np
 from benchmark.errors import BenchmarkError
 from benchmark.policies.base import EpisodeInfo, ObservationSpec
 
-__all__ = ["InProcessPolicy", "PolicyFailure", "PolicyProcess", "SlotFailure", "check_action"]
+__all__ = ["InProcessPolicy", "PolicyFailure", "PolicyProcess", "SlotFailure", "check_action", "serve_policy"]
 
 
 class PolicyFailure(BenchmarkError):
@@ -54,7 +54,7 @@ def _describe(err: BaseException) -> str:
     return f"{type(err).__name__}: {err}{where}"
 
 
-def _serve(conn: Connection, spec: str, kwargs: Mapping[str, Any]) -> None:
+def serve_policy(conn: Connection, spec: str, kwargs: Mapping[str, Any]) -> None:
     """Child process: build the policy, then answer requests until told to stop.
 
     One child can serve several episodes at once, each in a *slot* with its own policy instance (built on first
@@ -162,7 +162,7 @@ class PolicyProcess:
 
     def _child(self, conn: Connection) -> tuple[Any, tuple[Any, ...]]:
         """The child's target and arguments (a subclass may run it elsewhere, e.g. in a sandbox)."""
-        return _serve, (conn, self.spec, self.kwargs)
+        return serve_policy, (conn, self.spec, self.kwargs)
 
     def _process(self, target: Any, args: tuple[Any, ...]) -> multiprocessing.process.BaseProcess:
         """The (unstarted) child process (a subclass may start it through a launcher)."""
