@@ -30,12 +30,11 @@ from pathlib import Path
 import numpy as np
 import torch
 import torch.nn.functional as F
-from tqdm import tqdm
 
+from benchmark.agents.bookkeeping import Bookkeeping
 from benchmark.agents.config import AgentConfigError, DQNConfig
 from benchmark.agents.curriculum import Curriculum
 from benchmark.agents.folder import (
-    Curve,
     interrupted,
     load_checkpoint,
     prepare_folder,
@@ -45,7 +44,6 @@ from benchmark.agents.folder import (
 )
 from benchmark.agents.networks import DQNNetwork, batch_to_tensors, init_parameters, to_tensor, use_fast_kernels
 from benchmark.agents.replay import ReplayBuffer
-from benchmark.agents.visits import VisitGrid
 from benchmark.env import NavEnv, RewardConfig
 from scenegen.curriculum import load_curriculum
 
@@ -135,9 +133,7 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     # The step budget bounds the buffer: transitions never outnumber steps.
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), env.observation_space, (), np.int64)
-    visits = VisitGrid(env.map)
-    outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
-    global_step, episode = 0, 0
+    run = Bookkeeping(config, out, envs, rng, budget, "eps")
     if resuming:
         state = load_checkpoint(out / "checkpoints" / "latest.pt")
         q_network.load_state_dict(state["q"])
@@ -146,50 +142,27 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
         for group in optimizer.param_groups:
             group.update(fast)  # a loaded state sets `fused` back to its default
         set_learning_rate(optimizer, config.learning_rate)
-        rng.bit_generator.state = state["rng"]
-        for e, env_rng in zip(envs, state.get("env_rngs", [state["env_rng"]]), strict=False):
-            e.np_random.bit_generator.state = env_rng
-        visits.counts[:] = np.asarray(state["visits"])  # a tensor (a numpy array in older checkpoints)
-        outcomes.extend(state["outcomes"])
-        global_step, episode = state["global_step"], state["episode"]
+        run.restore(state)
         buffer.load(out / "checkpoints" / "latest_replay.npz")
-    curve = Curve(out / "curve.csv", resuming, episode)
 
     def checkpoint() -> None:
-        state = {
-            "q": q_network.state_dict(),
-            "target": target_network.state_dict(),
-            "optimizer": optimizer.state_dict(),
-            "rng": rng.bit_generator.state,
-            "env_rng": envs[0].np_random.bit_generator.state,
-            "env_rngs": [e.np_random.bit_generator.state for e in envs],
-            "visits": torch.from_numpy(visits.counts.copy()),
-            "outcomes": list(outcomes),
-            "global_step": global_step,
-            "episode": episode,
-        }
+        state = {"q": q_network.state_dict(), "target": target_network.state_dict(),
+                 "optimizer": optimizer.state_dict(), **run.state()}  # fmt: skip
         # A step checkpoint carries the visit grid so far: `train select` ships it with the chosen weights.
-        step_state = {"q": state["q"], "global_step": global_step, "visits": torch.from_numpy(visits.counts.copy())}
-        save_torch(step_state, out / "checkpoints" / f"step_{global_step:08d}.pt")
+        step_state = {"q": state["q"], "global_step": run.global_step, "visits": run.visits_tensor()}
+        save_torch(step_state, out / "checkpoints" / f"step_{run.global_step:08d}.pt")
         buffer.save(out / "checkpoints" / "latest_replay.npz")
         save_torch(state, out / "checkpoints" / "latest.pt")
 
-    def done() -> bool:
-        return global_step >= config.total_steps if config.episodes is None else episode >= config.episodes
-
-    bar = tqdm(total=budget if config.episodes is None else config.episodes, disable=not progress, mininterval=2.0)
-    bar.update(global_step if config.episodes is None else episode)
-    observations = [e.reset(seed=None if resuming else env_seed(config.seed, i))[0] for i, e in enumerate(envs)]
+    observations = run.start(resuming, progress, config.seed, env_seed)
     pending: list[collections.deque[tuple[object, int, float]]] = [collections.deque() for _ in envs]
-    returns, lengths, losses = [0.0] * len(envs), [0] * len(envs), []
-    next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
     with stop_on_sigterm():
-        while not done() and not interrupted(bar):
+        while not run.done() and not interrupted(run.bar):
             # Epsilon-greedy actions of every env, epsilon decaying linearly over exploration_fraction of the
             # budget: the draws in env order, then one forward pass for the envs that act greedily.
             epsilons = [
                 linear_schedule(config.start_epsilon, config.end_epsilon, config.exploration_fraction * budget,
-                                global_step + i)
+                                run.global_step + i)
                 for i in range(len(envs))
             ]  # fmt: skip
             actions: list[int | None] = []
@@ -204,17 +177,12 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
                     actions[i] = int(a)
 
             for i, env in enumerate(envs):
-                if done():
+                if run.done():
                     break
                 obs, action, epsilon = observations[i], actions[i], epsilons[i]
                 next_obs, reward, terminated, truncated, info = env.step(action)
-                global_step += 1
-                lengths[i] += 1
-                returns[i] += reward
-                if (env.suite.name, env.suite_scene.id) == train_key:  # a curriculum visits other scenes too
-                    visits.add(*info["pose"][:2])
-                if config.episodes is None:
-                    bar.update(1)
+                # a curriculum visits other scenes too: only the training scene's steps count as visits
+                run.step(i, reward, info, visit=(env.suite.name, env.suite_scene.id) == train_key)
 
                 # n-step returns: a transition leaves the queue once n rewards are known, or at the episode's end
                 # (bootstrapping from the final observation on a timeout, not on success or collision).
@@ -228,35 +196,22 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
                 observations[i] = next_obs
 
                 # One TD update every train_frequency steps once learning has started.
-                if global_step > config.learning_starts and global_step % config.train_frequency == 0:
-                    losses.append(td_update(q_network, target_network, optimizer, buffer, rng, config, device))
-                if global_step % config.target_update_every == 0:
+                if run.global_step > config.learning_starts and run.global_step % config.train_frequency == 0:
+                    run.losses.append(td_update(q_network, target_network, optimizer, buffer, rng, config, device))
+                if run.global_step % config.target_update_every == 0:
                     target_network.load_state_dict(q_network.state_dict())
 
                 if terminated or truncated:
-                    outcomes.append(info["outcome"] == "success")
-                    sr = sum(outcomes) / len(outcomes)
-                    curve.write_episode(episode, lengths[i], global_step, returns[i], info["outcome"], sr, epsilon,
-                                        losses)  # fmt: skip
-                    episode += 1
-                    if config.episodes is not None:
-                        bar.update(1)
-                    bar.set_postfix(episode=episode, sr=f"{sr:.2f}", eps=f"{epsilon:.2f}")
+                    run.end_episode(i, info, epsilon)
                     if curriculum is not None:
-                        env = envs[i] = curriculum.next_env(episode, info["outcome"] == "success", env)
+                        env = envs[i] = curriculum.next_env(run.episode, info["outcome"] == "success", env)
                     observations[i], _ = env.reset()
-                    returns[i], lengths[i], losses = 0.0, 0, []
-                    if global_step >= next_checkpoint:
+                    if run.checkpoint_due():
                         checkpoint()
-                        next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
 
     checkpoint()
     save_torch({"q": q_network.state_dict()}, out / "model.pt")
-    visits.save(out / "visits.npy")
-    curve.close()
-    bar.close()
-    for e in envs:
-        e.close()
+    run.close()
     if curriculum is not None:
         curriculum.close()
     return out

@@ -16,18 +16,16 @@ convolution of every network, fused Adam, the actor's step through :meth:`TD3Cri
 
 from __future__ import annotations
 
-import collections
 from pathlib import Path
 
 import numpy as np
 import torch
 import torch.nn.functional as F
-from tqdm import tqdm
 
+from benchmark.agents.bookkeeping import Bookkeeping
 from benchmark.agents.config import AgentConfigError, TD3Config
 from benchmark.agents.dqn import env_seed, linear_schedule, stack_observations
 from benchmark.agents.folder import (
-    Curve,
     interrupted,
     load_checkpoint,
     prepare_folder,
@@ -45,7 +43,6 @@ from benchmark.agents.networks import (
     use_fast_kernels,
 )
 from benchmark.agents.replay import ReplayBuffer
-from benchmark.agents.visits import VisitGrid
 from benchmark.env import TD3_HIGH, TD3_LOW, NavEnv, RewardConfig
 from benchmark.observations import local_map_action
 
@@ -95,8 +92,7 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     )
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), space, (2,), np.float32)
-    visits = VisitGrid(env.map)
-    outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
+    run = Bookkeeping(config, out, envs, rng, budget, "noise")
     modules = {
         "actor": actor, "critic1": critic1, "critic2": critic2, "actor_target": actor_target,
         "critic1_target": critic1_target, "critic2_target": critic2_target,
@@ -105,7 +101,7 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     fused = critic1.fused
     sources = [p for net in (actor, critic1, critic2) for p in net.parameters()]
     targets = [p for net in (actor_target, critic1_target, critic2_target) for p in net.parameters()]
-    global_step, episode, updates = 0, 0, 0
+    updates = 0
     if resuming:
         state = load_checkpoint(out / "checkpoints" / "latest.pt")
         for name, module in modules.items():
@@ -115,50 +111,32 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                 group.update(fast)  # a loaded state sets `fused` back to its default
         set_learning_rate(actor_optimizer, config.actor_learning_rate)
         set_learning_rate(critic_optimizer, config.critic_learning_rate)
-        rng.bit_generator.state = state["rng"]
-        for e, env_rng in zip(envs, state.get("env_rngs", [state["env_rng"]]), strict=False):
-            e.np_random.bit_generator.state = env_rng
-        visits.counts[:] = np.asarray(state["visits"])  # a tensor (a numpy array in older checkpoints)
-        outcomes.extend(state["outcomes"])
-        global_step, episode, updates = state["global_step"], state["episode"], state["updates"]
+        run.restore(state)
+        updates = state["updates"]
         buffer.load(out / "checkpoints" / "latest_replay.npz")
-    curve = Curve(out / "curve.csv", resuming, episode)
 
     def checkpoint() -> None:
-        state = {name: module.state_dict() for name, module in modules.items()}
-        state.update(
-            rng=rng.bit_generator.state, env_rng=envs[0].np_random.bit_generator.state,
-            env_rngs=[e.np_random.bit_generator.state for e in envs],
-            visits=torch.from_numpy(visits.counts.copy()), outcomes=list(outcomes), global_step=global_step,
-            episode=episode, updates=updates,
-        )  # fmt: skip
+        state = {**{name: module.state_dict() for name, module in modules.items()}, **run.state(), "updates": updates}
         weights = {"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()}
-        step_state = {**weights, "global_step": global_step, "visits": torch.from_numpy(visits.counts.copy())}
-        save_torch(step_state, out / "checkpoints" / f"step_{global_step:08d}.pt")
+        step_state = {**weights, "global_step": run.global_step, "visits": run.visits_tensor()}
+        save_torch(step_state, out / "checkpoints" / f"step_{run.global_step:08d}.pt")
         buffer.save(out / "checkpoints" / "latest_replay.npz")
         save_torch(state, out / "checkpoints" / "latest.pt")
 
-    def done() -> bool:
-        return global_step >= config.total_steps if config.episodes is None else episode >= config.episodes
-
-    bar = tqdm(total=budget if config.episodes is None else config.episodes, disable=not progress, mininterval=2.0)
-    bar.update(global_step if config.episodes is None else episode)
-    observations = [e.reset(seed=None if resuming else env_seed(config.seed, i))[0] for i, e in enumerate(envs)]
-    returns, lengths, losses = [0.0] * len(envs), [0] * len(envs), []
-    next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
+    observations = run.start(resuming, progress, config.seed, env_seed)
     with stop_on_sigterm():
-        while not done() and not interrupted(bar):
+        while not run.done() and not interrupted(run.bar):
             # Uniform random actions first, then the actor plus decaying Gaussian noise, clipped to the box: every
             # env's draws in env order, then one actor pass for the envs past the random phase.
             noises = [
                 linear_schedule(config.start_noise, config.end_noise, config.exploration_fraction * budget,
-                                global_step + i)
+                                run.global_step + i)
                 for i in range(len(envs))
             ]  # fmt: skip
             actions: list[np.ndarray | None] = []
             draws: dict[int, np.ndarray] = {}
             for i in range(len(envs)):
-                if global_step + i < config.learning_starts:
+                if run.global_step + i < config.learning_starts:
                     actions.append(rng.uniform(low, high).astype(np.float32))
                 else:
                     actions.append(None)
@@ -171,21 +149,16 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                     actions[i] = np.clip(greedy[row] + draw, low, high).astype(np.float32)
 
             for i, env in enumerate(envs):
-                if done():
+                if run.done():
                     break
                 obs, action, noise = observations[i], actions[i], noises[i]
                 next_obs, reward, terminated, truncated, info = env.step(action)
-                global_step += 1
-                lengths[i] += 1
-                returns[i] += reward
-                visits.add(*info["pose"][:2])
-                if config.episodes is None:
-                    bar.update(1)
+                run.step(i, reward, info)
                 buffer.add(obs, action, reward, 0.0 if terminated else config.gamma, next_obs)
                 observations[i] = next_obs
 
                 # Critic update every train_frequency steps; actor and targets every policy_delay critic updates.
-                if global_step > config.learning_starts and global_step % config.train_frequency == 0:
+                if run.global_step > config.learning_starts and run.global_step % config.train_frequency == 0:
                     b_obs, b_actions, rewards, discounts, b_next = batch_to_tensors(
                         buffer.sample(config.batch_size, rng), device
                     )
@@ -211,7 +184,7 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                     critic_optimizer.zero_grad()
                     critic_loss.backward()
                     critic_optimizer.step()
-                    losses.append(critic_loss.item())
+                    run.losses.append(critic_loss.item())
                     updates += 1
                     if updates % config.policy_delay == 0:
                         # The critic is frozen for the actor's step: its weight gradients were computed and then
@@ -234,26 +207,13 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                             torch._foreach_add_(targets, sources, alpha=config.tau)
 
                 if terminated or truncated:
-                    outcomes.append(info["outcome"] == "success")
-                    sr = sum(outcomes) / len(outcomes)
-                    curve.write_episode(episode, lengths[i], global_step, returns[i], info["outcome"], sr, noise,
-                                        losses)  # fmt: skip
-                    episode += 1
-                    if config.episodes is not None:
-                        bar.update(1)
-                    bar.set_postfix(episode=episode, sr=f"{sr:.2f}", noise=f"{noise:.2f}")
+                    run.end_episode(i, info, noise)
                     observations[i], _ = env.reset()
-                    returns[i], lengths[i], losses = 0.0, 0, []
-                    if global_step >= next_checkpoint:
+                    if run.checkpoint_due():
                         checkpoint()
-                        next_checkpoint = (global_step // config.checkpoint_every + 1) * config.checkpoint_every
 
     checkpoint()
     save_torch({"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()},
                out / "model.pt")  # fmt: skip
-    visits.save(out / "visits.npy")
-    curve.close()
-    bar.close()
-    for e in envs:
-        e.close()
+    run.close()
     return out
