@@ -9,7 +9,6 @@ this only holds their shared state, so that an episode ends, and a run resumes, 
 from __future__ import annotations
 
 import collections
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -18,11 +17,35 @@ import torch
 from tqdm import tqdm
 
 from benchmark.agents.config import AgentConfig
-from benchmark.agents.folder import Curve
+from benchmark.agents.folder import Curve, save_torch
+from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import NavEnv
 
-__all__ = ["Bookkeeping"]
+__all__ = ["ENV_SEED_STRIDE", "Bookkeeping", "env_seed", "linear_schedule", "stack_observations"]
+
+ENV_SEED_STRIDE = 1_000_003
+"""Seed distance between the envs of one run (env ``i`` is seeded ``seed + ENV_SEED_STRIDE * i``; env 0 keeps
+the run's seed, so one env is the single-env loop)."""
+
+
+def linear_schedule(start: float, end: float, duration: float, t: int) -> float:
+    """Linear interpolation from ``start`` to ``end`` over ``duration`` steps, then ``end``."""
+    slope = (end - start) / max(duration, 1.0)
+    return max(slope * t + start, end) if end <= start else min(slope * t + start, end)
+
+
+def env_seed(seed: int, index: int) -> int:
+    """The seed of env ``index`` of a run seeded ``seed``: ``seed + ENV_SEED_STRIDE * index``."""
+    return seed + ENV_SEED_STRIDE * index
+
+
+def stack_observations(observations: list[object]) -> object:
+    """N observations -> one batch: arrays stacked to (N, ...), dicts of arrays to dicts of (N, ...)."""
+    first = observations[0]
+    if isinstance(first, dict):
+        return {k: np.stack([o[k] for o in observations]) for k in first}  # type: ignore[index]
+    return np.stack(observations)
 
 
 class Bookkeeping:
@@ -67,11 +90,26 @@ class Bookkeeping:
             "episode": self.episode,
         }
 
+    def save_checkpoint(self, latest: dict[str, Any], weights: dict[str, Any], buffer: ReplayBuffer) -> None:
+        """Writes ``checkpoints/step_XXXXXXXX.pt`` (``weights`` and the visit grid so far: ``train select`` ships them
+        together), the replay buffer and ``checkpoints/latest.pt`` (``latest``: everything a resume needs)."""
+        folder = self.out / "checkpoints"
+        step_state = {**weights, "global_step": self.global_step, "visits": self.visits_tensor()}
+        save_torch(step_state, folder / f"step_{self.global_step:08d}.pt")
+        buffer.save(folder / "latest_replay.npz")
+        save_torch(latest, folder / "latest.pt")
+
+    def schedule(self, start: float, end: float, fraction: float) -> list[float]:
+        """Each env's exploration value (epsilon, noise std) for its next step: linear from ``start`` to ``end`` over
+        ``fraction`` of the budget, env i at step ``global_step + i``."""
+        duration = fraction * self.budget
+        return [linear_schedule(start, end, duration, self.global_step + i) for i in range(len(self.envs))]
+
     def visits_tensor(self) -> torch.Tensor:
         """A copy of the visit counts as a tensor (what checkpoints store)."""
         return torch.from_numpy(self.visits.counts.copy())
 
-    def start(self, resuming: bool, progress: bool, seed: int, env_seed: Callable[[int, int], int]) -> list[Any]:
+    def start(self, resuming: bool, progress: bool, seed: int) -> list[Any]:
         """Opens the curve and the bar and resets every env (seeded on a fresh run, continuing the restored
         generators on a resumed one); returns the first observations."""
         config = self.config

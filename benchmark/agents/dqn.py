@@ -31,7 +31,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from benchmark.agents.bookkeeping import Bookkeeping
+from benchmark.agents.bookkeeping import ENV_SEED_STRIDE, Bookkeeping, env_seed, stack_observations
 from benchmark.agents.config import AgentConfigError, DQNConfig
 from benchmark.agents.curriculum import Curriculum
 from benchmark.agents.folder import (
@@ -48,17 +48,6 @@ from benchmark.env import NavEnv, RewardConfig
 from scenegen.curriculum import load_curriculum
 
 __all__ = ["ENV_SEED_STRIDE", "env_seed", "stack_observations", "train_dqn"]
-
-ENV_SEED_STRIDE = 1_000_003
-"""Seed distance between the envs of one run (env ``i`` is seeded ``seed + ENV_SEED_STRIDE * i``; env 0 keeps
-the run's seed, so one env is the single-env loop)."""
-
-
-def linear_schedule(start: float, end: float, duration: float, t: int) -> float:
-    """Linear interpolation from ``start`` to ``end`` over ``duration`` steps, then ``end``."""
-    slope = (end - start) / max(duration, 1.0)
-    return max(slope * t + start, end) if end <= start else min(slope * t + start, end)
-
 
 def td_update(q_network: DQNNetwork, target_network: DQNNetwork, optimizer: torch.optim.Optimizer,
               buffer: ReplayBuffer, rng: np.random.Generator, config: DQNConfig,
@@ -81,19 +70,6 @@ def td_update(q_network: DQNNetwork, target_network: DQNNetwork, optimizer: torc
                                    foreach=True if config.fast_kernels else None)  # fmt: skip
     optimizer.step()
     return loss.item()
-
-
-def env_seed(seed: int, index: int) -> int:
-    """The seed of env ``index`` of a run seeded ``seed`` (module docstring)."""
-    return seed + ENV_SEED_STRIDE * index
-
-
-def stack_observations(observations: list[object]) -> object:
-    """N observations -> one batch: arrays stacked to (N, ...), dicts of arrays to dicts of (N, ...)."""
-    first = observations[0]
-    if isinstance(first, dict):
-        return {k: np.stack([o[k] for o in observations]) for k in first}  # type: ignore[index]
-    return np.stack(observations)
 
 
 def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress: bool = True) -> Path:
@@ -148,23 +124,15 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     def checkpoint() -> None:
         state = {"q": q_network.state_dict(), "target": target_network.state_dict(),
                  "optimizer": optimizer.state_dict(), **run.state()}  # fmt: skip
-        # A step checkpoint carries the visit grid so far: `train select` ships it with the chosen weights.
-        step_state = {"q": state["q"], "global_step": run.global_step, "visits": run.visits_tensor()}
-        save_torch(step_state, out / "checkpoints" / f"step_{run.global_step:08d}.pt")
-        buffer.save(out / "checkpoints" / "latest_replay.npz")
-        save_torch(state, out / "checkpoints" / "latest.pt")
+        run.save_checkpoint(state, {"q": state["q"]}, buffer)
 
-    observations = run.start(resuming, progress, config.seed, env_seed)
+    observations = run.start(resuming, progress, config.seed)
     pending: list[collections.deque[tuple[object, int, float]]] = [collections.deque() for _ in envs]
     with stop_on_sigterm():
         while not run.done() and not interrupted(run.bar):
             # Epsilon-greedy actions of every env, epsilon decaying linearly over exploration_fraction of the
             # budget: the draws in env order, then one forward pass for the envs that act greedily.
-            epsilons = [
-                linear_schedule(config.start_epsilon, config.end_epsilon, config.exploration_fraction * budget,
-                                run.global_step + i)
-                for i in range(len(envs))
-            ]  # fmt: skip
+            epsilons = run.schedule(config.start_epsilon, config.end_epsilon, config.exploration_fraction)
             actions: list[int | None] = []
             for i in range(len(envs)):
                 actions.append(int(rng.integers(env.action_space.n)) if rng.random() < epsilons[i] else None)

@@ -22,9 +22,8 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from benchmark.agents.bookkeeping import Bookkeeping
+from benchmark.agents.bookkeeping import Bookkeeping, env_seed, stack_observations
 from benchmark.agents.config import AgentConfigError, TD3Config
-from benchmark.agents.dqn import env_seed, linear_schedule, stack_observations
 from benchmark.agents.folder import (
     interrupted,
     load_checkpoint,
@@ -117,22 +116,15 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
 
     def checkpoint() -> None:
         state = {**{name: module.state_dict() for name, module in modules.items()}, **run.state(), "updates": updates}
-        weights = {"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()}
-        step_state = {**weights, "global_step": run.global_step, "visits": run.visits_tensor()}
-        save_torch(step_state, out / "checkpoints" / f"step_{run.global_step:08d}.pt")
-        buffer.save(out / "checkpoints" / "latest_replay.npz")
-        save_torch(state, out / "checkpoints" / "latest.pt")
+        run.save_checkpoint(state, {"actor": state["actor"], "critic1": state["critic1"], "critic2": state["critic2"]},
+                            buffer)  # fmt: skip
 
-    observations = run.start(resuming, progress, config.seed, env_seed)
+    observations = run.start(resuming, progress, config.seed)
     with stop_on_sigterm():
         while not run.done() and not interrupted(run.bar):
             # Uniform random actions first, then the actor plus decaying Gaussian noise, clipped to the box: every
             # env's draws in env order, then one actor pass for the envs past the random phase.
-            noises = [
-                linear_schedule(config.start_noise, config.end_noise, config.exploration_fraction * budget,
-                                run.global_step + i)
-                for i in range(len(envs))
-            ]  # fmt: skip
+            noises = run.schedule(config.start_noise, config.end_noise, config.exploration_fraction)
             actions: list[np.ndarray | None] = []
             draws: dict[int, np.ndarray] = {}
             for i in range(len(envs)):
