@@ -812,14 +812,7 @@ class EpisodeLogger:
             ObservationError: ``ranges`` or ``local_map`` has the wrong shape, or the map a different shape or
                 dtype than the episode's first map.
         """
-        if self._closed:
-            raise LogFormatError(f"{self.path}: log_step after close(); the episode log is already finished")
-        try:
-            ns = round(t * 1e9)
-        except (ValueError, OverflowError):
-            raise LogFormatError(f"t {t!r} must be a finite simulated time in seconds") from None
-        if ns < 0:
-            raise LogFormatError(f"t {t!r} must be >= 0 s (simulated time since the episode start)")
+        ns = self._open_time("log_step", t)
         ranges = np.asarray(ranges)
         if ranges.shape != (self._n_beams,):
             raise ObservationError(
@@ -848,6 +841,18 @@ class EpisodeLogger:
         if grid is not None:
             messages.append((self._channels["/local_map"], grid))
         self._writer.add_messages(ns, messages)
+
+    def _open_time(self, call: str, t: float) -> int:
+        """``t`` s as the message time in ns, after checking that the logger is open and ``t`` a time."""
+        if self._closed:
+            raise LogFormatError(f"{self.path}: {call} after close(); the episode log is already finished")
+        try:
+            ns = round(t * 1e9)
+        except (ValueError, OverflowError):
+            raise LogFormatError(f"t {t!r} must be a finite simulated time in seconds") from None
+        if ns < 0:
+            raise LogFormatError(f"t {t!r} must be >= 0 s (simulated time since the episode start)")
+        return ns
 
     def _grid_bytes(self, local_map: np.ndarray, stamp: bytes) -> bytes:
         m = np.asarray(local_map)
@@ -930,14 +935,7 @@ class EpisodeLogger:
         Raises:
             LogFormatError: The logger is closed, t is bad, or the outcome is not JSON-serialisable.
         """
-        if self._closed:
-            raise LogFormatError(f"{self.path}: log_outcome after close(); the episode log is already finished")
-        try:
-            ns = round(t * 1e9)
-        except (ValueError, OverflowError):
-            raise LogFormatError(f"t {t!r} must be a finite simulated time in seconds") from None
-        if ns < 0:
-            raise LogFormatError(f"t {t!r} must be >= 0 s (simulated time since the episode start)")
+        ns = self._open_time("log_outcome", t)
         try:
             text = json.dumps(dict(outcome), allow_nan=False, default=_json_default)
         except (TypeError, ValueError) as err:
