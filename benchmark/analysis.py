@@ -65,6 +65,7 @@ from benchmark.runner import RunConfig, run
 from metrics.complexity import scene_barn_measures, scene_complexity
 from metrics.errors import ScenebenchError
 from metrics.report import build_tables, write_report
+from metrics.scores import success_rate
 from metrics.similarity import (
     GLOBAL_ANGLES,
     LOCAL_ANGLES,
@@ -499,7 +500,7 @@ def agent_ss_train(
     record = {
         "format": 1, "definition": m.definition(), "score": {"opencv": value["opencv"], "skip": value["skip"]},
         "n_maps": value["n"], "n_constant": value["n_constant"], "episodes": episodes, "seed": seed,
-        "episodes_hash": suite_hash, "validation_sr": float((outcomes == "success").mean()),
+        "episodes_hash": suite_hash, "validation_sr": success_rate(outcomes),
         "coarse": None if coarse is None else [coarse.step, coarse.keep], "max_maps": max_maps,
         "model_sha256": _file_sha256(agent / "model.pt"), "package_version": package_version(),
     }  # fmt: skip

@@ -28,7 +28,6 @@ COLUMNS = (
     "suite", "scene", "episode", "policy", "seed", "outcome", "time_s", "path_length_m", "optimal_length_m",
     "spl", "barn_score", "min_clearance_m", "mean_abs_w", "steps", "mcap", "error",
 )  # fmt: skip
-OUTCOMES = ("success", "collision", "timeout", "error")
 JOURNAL = "episodes.jsonl"
 
 

@@ -26,6 +26,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from metrics.errors import MetricsError
+from metrics.scores import OUTCOMES, check_outcomes, success_rate
 
 __all__ = [
     "OUTCOMES",
@@ -41,35 +42,15 @@ __all__ = [
     "transferability_score",
 ]
 
-OUTCOMES = ("success", "collision", "timeout", "error")
-"""Episode outcomes (DESIGN.md section 5)."""
 PRIMARY_SCORE = "sr"
 """The score that ranks the leaderboard."""
 TIE_BREAK = ("spl", "barn", "-collision_rate", "-submitted_at")
 """Tie-break order after the primary score; ``-`` means lower is better."""
 
 
-def _outcomes(outcomes: Sequence[str]) -> list[str]:
-    out = [str(o) for o in outcomes]
-    bad = sorted({o for o in out if o not in OUTCOMES})
-    if bad:
-        raise MetricsError(f"unknown outcome(s) {bad}; outcomes are {list(OUTCOMES)}")
-    return out
-
-
-def success_rate(outcomes: Sequence[str]) -> float:
-    """Share of ``success`` outcomes in [0, 1]; NaN for no episodes.
-
-    Args:
-        outcomes: (N,) episode outcomes, each one of :data:`OUTCOMES`.
-    """
-    out = _outcomes(outcomes)
-    return sum(o == "success" for o in out) / len(out) if out else math.nan
-
-
 def collision_rate(outcomes: Sequence[str]) -> float:
     """Share of ``collision`` outcomes in [0, 1]; NaN for no episodes."""
-    out = _outcomes(outcomes)
+    out = check_outcomes(outcomes)
     return sum(o == "collision" for o in out) / len(out) if out else math.nan
 
 
@@ -87,7 +68,7 @@ def mean_time(outcomes: Sequence[str], times_s: Sequence[float]) -> float:
         outcomes: (N,) episode outcomes.
         times_s: (N,) episode times in seconds of simulated time.
     """
-    out = _outcomes(outcomes)
+    out = check_outcomes(outcomes)
     if len(out) != len(times_s):
         raise MetricsError(f"{len(out)} outcomes but {len(times_s)} times; pass one time per episode")
     return nanmean([t for o, t in zip(out, times_s, strict=True) if o == "success"])
@@ -100,7 +81,7 @@ def sr_per_tier(outcomes: Sequence[str], tiers: Sequence[str]) -> dict[str, floa
         outcomes: (N,) episode outcomes.
         tiers: (N,) the tier (``easy``, ``medium``, ``hard``, ...) of each episode's scene.
     """
-    out = _outcomes(outcomes)
+    out = check_outcomes(outcomes)
     if len(out) != len(tiers):
         raise MetricsError(f"{len(out)} outcomes but {len(tiers)} tiers; pass one tier per episode")
     groups: dict[str, list[str]] = {}

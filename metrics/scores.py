@@ -3,15 +3,39 @@
 * SPL (Anderson et al. 2018): S * L_opt / max(L_path, L_opt) for one episode.
 * BARN score (Perille et al. 2020, with DESIGN.md's bounds): 1[success] * OT / clip(T, 2 OT, 8 OT), where
   OT = L_opt / v_max is the optimal time and T the episode time.
+* The episode outcomes and the success rate over a set of episodes, which every table and score counts the same way.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
 from metrics.errors import MetricsError
 
-__all__ = ["barn_score", "spl"]
+__all__ = ["OUTCOMES", "barn_score", "check_outcomes", "spl", "success_rate"]
+
+OUTCOMES = ("success", "collision", "timeout", "error")
+"""Episode outcomes (DESIGN.md section 5)."""
+
+
+def check_outcomes(outcomes: Iterable[object]) -> list[str]:
+    """The outcomes as str, after checking each is one of :data:`OUTCOMES` (MetricsError naming the others)."""
+    out = [str(o) for o in outcomes]
+    bad = sorted({o for o in out if o not in OUTCOMES})
+    if bad:
+        raise MetricsError(f"unknown outcome(s) {bad}; outcomes are {list(OUTCOMES)}")
+    return out
+
+
+def success_rate(outcomes: Iterable[object]) -> float:
+    """Share of ``success`` outcomes in [0, 1]; NaN for no episodes.
+
+    Args:
+        outcomes: (N,) episode outcomes (a sequence, a pandas Series, a numpy array), each one of :data:`OUTCOMES`.
+    """
+    out = check_outcomes(outcomes)
+    return sum(o == "success" for o in out) / len(out) if out else math.nan
 
 
 def spl(success: bool, optimal_length: float, path_length: float) -> float:

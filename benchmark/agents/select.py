@@ -30,6 +30,8 @@ import pandas as pd
 from benchmark.agents.config import AgentConfigError, DQNConfig
 from benchmark.agents.folder import load_config
 from benchmark.runner import RunConfig, run
+from metrics.leaderboard_scores import collision_rate
+from metrics.scores import success_rate
 from scenegen.suites import load_suite, write_suite
 
 __all__ = ["select_checkpoint"]
@@ -107,8 +109,8 @@ def select_checkpoint(
         table = pd.read_parquet(run(cfg, progress=progress) / "episodes.parquet")
         outcome = table["outcome"]
         rows.append({
-            "step": step, "checkpoint": rel, "sr": float((outcome == "success").mean()),
-            "spl": float(table["spl"].mean()), "collision": float((outcome == "collision").mean()),
+            "step": step, "checkpoint": rel, "sr": success_rate(outcome),
+            "spl": float(table["spl"].mean()), "collision": collision_rate(outcome),
             "timeout": float((outcome == "timeout").mean()),
         })  # fmt: skip
     frame = pd.DataFrame(rows)
