@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from metrics.errors import ScenebenchError
+from metrics.scenebench_error import ScenebenchError
 
-__all__ = ["ActionError", "BenchmarkError", "LogFormatError", "ObservationError", "WorldError"]
+__all__ = ["ActionError", "BenchmarkError", "LogFormatError", "ObservationError", "ScenebenchError", "WorldError"]
 
 
 class BenchmarkError(ScenebenchError):

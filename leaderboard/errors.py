@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
-from metrics.errors import ScenebenchError
+from metrics.scenebench_error import ScenebenchError
 
-__all__ = ["EvaluationFailed", "LeaderboardError", "ProtocolError", "StorageError", "SubmissionError"]
+__all__ = [
+    "EvaluationFailed", "LeaderboardError", "ProtocolError", "ScenebenchError", "StorageError", "SubmissionError",
+]  # fmt: skip
 
 
 class LeaderboardError(ScenebenchError):

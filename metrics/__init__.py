@@ -16,7 +16,8 @@ _API = {
                     "metrics.stats"),
     **dict.fromkeys(("shortest_path_length", "shortest_path_lengths"), "metrics.paths"),
     "write_report": "metrics.report",
-    **dict.fromkeys(("MetricsError", "ScenebenchError"), "metrics.errors"),
+    "MetricsError": "metrics.errors",
+    "ScenebenchError": "metrics.scenebench_error",
 }
 __all__ = sorted(_API)
 __getattr__, __dir__ = lazy_exports(__name__, _API)

@@ -1,17 +1,11 @@
-"""Exception root of scenebench and the errors of the metrics package.
-
-Every package of scenebench roots its exceptions in :class:`ScenebenchError`, which lives here because
-``metrics`` is the lowest package (imports only flow down: leaderboard -> benchmark -> scenegen -> metrics).
-The CLI turns any ``ScenebenchError`` into one line on stderr and exit code 2.
-"""
+"""The errors of the metrics package, and the exception root :class:`ScenebenchError` (defined in
+:mod:`metrics.scenebench_error`, re-exported here as from every package's ``errors`` module)."""
 
 from __future__ import annotations
 
+from metrics.scenebench_error import ScenebenchError
+
 __all__ = ["MetricsError", "ScenebenchError"]
-
-
-class ScenebenchError(Exception):
-    """Base class of every error scenebench raises on purpose; the message names the bad value and the fix."""
 
 
 class MetricsError(ScenebenchError, ValueError):

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-from metrics.errors import ScenebenchError
+from metrics.scenebench_error import ScenebenchError
 
-__all__ = ["ConfigError", "MapFormatError", "SceneFormatError", "SceneGenerationError", "ScenegenError", "SuiteError"]
+__all__ = [
+    "ConfigError", "MapFormatError", "SceneFormatError", "SceneGenerationError", "ScenebenchError", "ScenegenError",
+    "SuiteError",
+]  # fmt: skip
 
 
 class ScenegenError(ScenebenchError):

@@ -36,3 +36,13 @@ def test_importing_a_package_imports_none_of_its_heavy_modules() -> None:
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("\n")
     assert out[0] == "[]" and out[1] == "True"
+
+
+def test_every_errors_module_re_exports_the_one_exception_root() -> None:
+    from metrics.scenebench_error import ScenebenchError
+
+    for name in PACKAGES:
+        errors = importlib.import_module(f"{name}.errors")
+        assert errors.ScenebenchError is ScenebenchError and "ScenebenchError" in errors.__all__
+        own = [getattr(errors, n) for n in errors.__all__ if n != "ScenebenchError"]
+        assert own and all(issubclass(e, ScenebenchError) for e in own), name
