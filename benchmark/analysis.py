@@ -209,10 +209,7 @@ def _cached(cache: Path, key: str, compute) -> dict[str, Any]:
     if path.exists():
         return json.loads(path.read_text())
     value = compute()
-    cache.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(value))
-    tmp.replace(path)
+    _store(path, value)
     return value
 
 
