@@ -144,7 +144,7 @@ class NavEnv(gymnasium.Env):
             raise ActionError(f"action {action!r} is unknown; use 'dqn' (discrete) or 'td3' (continuous)")
         if render_mode not in (None, "rgb_array"):
             raise WorldError(f"render_mode {render_mode!r} is not supported; use 'rgb_array' or None")
-        lidar_cfg = lidar if isinstance(lidar, LidarConfig) else LidarConfig(**dict(lidar or {}))
+        lidar_cfg = lidar if isinstance(lidar, LidarConfig) else LidarConfig.from_mapping(lidar)
         self.suite = load_suite(suite, suite_root)
         self.suite_scene = self.suite.scene(scene)
         self.action_kind = action

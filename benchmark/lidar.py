@@ -4,8 +4,10 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
 from operator import itemgetter
+from typing import Any
 
 import numpy as np
 import pybullet
@@ -55,6 +57,20 @@ class LidarConfig:
             raise WorldError(f"LiDAR noise_std {self.noise_std!r} must be >= 0 (metres)")
         if self.backend not in LIDAR_BACKENDS:
             raise WorldError(f"LiDAR backend {self.backend!r} is unknown; use one of {', '.join(LIDAR_BACKENDS)}")
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any] | None) -> LidarConfig:
+        """The LiDAR of a mapping of its fields (e.g. parsed JSON); ``None`` is the default LiDAR.
+
+        Raises:
+            WorldError: a key that is not a field (named, with the fields), or a value the fields' checks refuse.
+        """
+        values = dict(values or {})
+        known = [f.name for f in fields(cls)]
+        unknown = sorted(set(values) - set(known))
+        if unknown:
+            raise WorldError(f"LiDAR settings {unknown} are unknown; the LiDAR's settings are {known}")
+        return cls(**values)
 
     def angles(self) -> np.ndarray:
         """(beams,) float32 beam angles, rad, counter-clockwise from forward."""

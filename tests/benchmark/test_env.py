@@ -135,6 +135,9 @@ def test_bad_settings_raise_clear_errors() -> None:
         NavEnv("paper12-v0", "a", action="ppo")
     with pytest.raises(ObservationError, match="local_map"):
         NavEnv("paper12-v0", "a", observation="local_mapp")
+    # a misspelt LiDAR setting is named with the real ones (it was a bare TypeError from the dataclass)
+    with pytest.raises(WorldError, match=r"\['beam'\] are unknown.*'beams'"):
+        NavEnv("paper12-v0", "a", lidar={"beam": 720})
     with NavEnv("paper12-v0", "a") as env, pytest.raises(WorldError, match="episode"):
         env.reset(options={"episode": 100})
 
