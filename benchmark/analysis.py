@@ -79,7 +79,7 @@ from metrics.similarity import (
 )
 from scenegen.errors import MapFormatError
 from scenegen.mapio import OccupancyMap, same_resolution
-from scenegen.navigability import inflate
+from scenegen.navigability import ROBOT_RADIUS, inflate
 from scenegen.suites import Suite, load_suite, write_suite
 
 __all__ = [
@@ -150,7 +150,7 @@ def sample_steps(poses: np.ndarray, spacing: float) -> np.ndarray:
     return np.flatnonzero(np.concatenate([[True], slot[1:] > slot[:-1]]))
 
 
-def local_obstacle_maps(path: str | Path, spacing: float = 0.25, robot_radius: float = 0.15,
+def local_obstacle_maps(path: str | Path, spacing: float = 0.25, robot_radius: float = ROBOT_RADIUS,
                         resolution: float | None = None) -> np.ndarray:  # fmt: skip
     """M_o of one episode log sampled every ``spacing`` m (module docstring); (N, H, W) uint8, 1 = obstacle.
 
@@ -465,7 +465,7 @@ def agent_ss_train(
     max_maps: int | None = None,
     workers: int = 1,
     work_dir: str | Path | None = None,
-    robot_radius: float = 0.15,
+    robot_radius: float = ROBOT_RADIUS,
     device: str = "cpu",
     progress: bool = True,
 ) -> dict[str, Any]:
@@ -523,7 +523,7 @@ def similarity_for_run(
     coarse: CoarseSearch | None = None,
     max_maps: int | None = None,
     seed: int = 0,
-    robot_radius: float = 0.15,
+    robot_radius: float = ROBOT_RADIUS,
     device: str = "cpu",
     workers: int | None = None,
     progress: bool = True,
@@ -659,7 +659,7 @@ def similarity_for_run(
     return table
 
 
-def complexity_for_run(run_dir: str | Path, robot_radius: float = 0.15) -> pd.DataFrame:
+def complexity_for_run(run_dir: str | Path, robot_radius: float = ROBOT_RADIUS) -> pd.DataFrame:
     """Complexity measures (:mod:`metrics.complexity`) per scene of a run, over the episodes it ran: the project's
     own variants and BARN's five exactly (``barn_*``, in cells, on BARN's c-space with the robot radius rounded up to
     whole cells, along BARN's A* path of each episode).
@@ -693,7 +693,7 @@ def fit_runs(
     seed: int = 0,
     n_boot: int = 1000,
     bins: int = 9,
-    robot_radius: float = 0.15,
+    robot_radius: float = ROBOT_RADIUS,
     degenerate: str = DEGENERATE_DEFAULT,
 ) -> Path:
     """Gathers runs, their similarity and complexity, fits SR against them and writes the report.

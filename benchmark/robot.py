@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 from benchmark.errors import WorldError
+from scenegen.navigability import ROBOT_RADIUS
 
 __all__ = ["ROBOTS", "RobotPreset", "get_robot", "robot_urdf", "unicycle_step"]
 
@@ -35,7 +36,7 @@ class RobotPreset:
     """
 
     name: str
-    radius: float = 0.15
+    radius: float = ROBOT_RADIUS
     height: float = 0.2
     lidar_height: float = 0.15
     v_max: float = 0.25

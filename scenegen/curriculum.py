@@ -41,7 +41,7 @@ from metrics.similarity import ss_global_many
 from scenegen.errors import SceneGenerationError, ScenegenError
 from scenegen.export import export_scene, load_grid
 from scenegen.families import generate_scene, get_family
-from scenegen.navigability import navigability
+from scenegen.navigability import ROBOT_RADIUS, navigability
 from scenegen.raster import rasterize
 from scenegen.suites import PROCEDURAL_LEVELS, load_suite
 
@@ -167,7 +167,7 @@ class SimilarityCache:
         return [self._values[k] for k in keys]
 
 
-def blocked_share(scene: PoolScene, robot_radius: float = 0.15) -> float:
+def blocked_share(scene: PoolScene, robot_radius: float = ROBOT_RADIUS) -> float:
     """Share of the scene the robot's centre cannot reach: 1 - |main navigable region| / |grid| (higher = harder)."""
     nav = navigability(scene.grid, robot_radius)
     return 1.0 - float(nav.region.sum()) / scene.grid.size

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from scenegen.errors import SceneGenerationError, SuiteError
-from scenegen.navigability import clearance_m, navigability
+from scenegen.navigability import ROBOT_RADIUS, clearance_m, navigability
 from scenegen.raster import DEFAULT_RESOLUTION, pixel_centers
 
 __all__ = ["EPISODES_FORMAT_VERSION", "Episode", "episodes_from_json", "episodes_to_json", "sample_episodes"]
@@ -48,7 +48,7 @@ def sample_episodes(
     *,
     height_m: float | None = None,
     resolution: float = DEFAULT_RESOLUTION,
-    robot_radius: float = 0.15,
+    robot_radius: float = ROBOT_RADIUS,
     margin: float = 0.05,
     min_distance: float = 1.0,
     max_tries: int = 10_000,

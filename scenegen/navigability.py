@@ -15,7 +15,11 @@ import numpy as np
 
 from scenegen.raster import DEFAULT_RESOLUTION
 
-__all__ = ["Navigability", "clearance_m", "disc_kernel", "inflate", "navigability"]
+ROBOT_RADIUS = 0.15
+"""m. The default robot's radius (DESIGN.md section 3: a 0.15 m disc), the one default every module that inflates a
+map, draws episodes or sizes a robot falls back to."""
+
+__all__ = ["ROBOT_RADIUS", "Navigability", "clearance_m", "disc_kernel", "inflate", "navigability"]
 
 
 def disc_kernel(radius_px: float) -> np.ndarray:

@@ -33,6 +33,7 @@ from scenegen.errors import ScenegenError, SuiteError
 from scenegen.export import export_scene, load_scene
 from scenegen.families import generate_scene, get_family
 from scenegen.mapio import DEFAULT_RESOLUTION, OccupancyMap, load_map
+from scenegen.navigability import ROBOT_RADIUS
 from scenegen.scene import Scene
 
 __all__ = [
@@ -90,7 +91,7 @@ class SuiteSpec:
     episodes_per_scene: int
     scenes: tuple[SceneSpec, ...]
     splits: Mapping[str, tuple[int, int]] = field(default_factory=dict)
-    robot_radius: float = 0.15
+    robot_radius: float = ROBOT_RADIUS
 
     def spec_dict(self) -> dict[str, Any]:
         """JSON form of the declaration."""
@@ -216,7 +217,7 @@ def write_scene_with_episodes(
     out: Path,
     count: int,
     rng_seed: list[int],
-    robot_radius: float = 0.15,
+    robot_radius: float = ROBOT_RADIUS,
     resolution: float = DEFAULT_RESOLUTION,
 ) -> list[Episode]:
     """Exports ``scene`` into ``out`` with its map at ``resolution`` m/px and writes ``count`` fixed episodes drawn
@@ -257,7 +258,7 @@ def write_suite(
     scenes: Iterable[Scene],
     episodes_per_scene: int = 20,
     seed: int = 0,
-    robot_radius: float = 0.15,
+    robot_radius: float = ROBOT_RADIUS,
     description: str = "",
     resolution: float = DEFAULT_RESOLUTION,
 ) -> Path:
@@ -424,7 +425,7 @@ def load_suite(name_or_path: str | os.PathLike[str], root: str | os.PathLike[str
     return Suite(str(info["name"]), path, info, tuple(SuiteScene(s, path / "scenes" / s.id) for s in specs))
 
 
-def summarize_scene(scene: Scene, occupancy: OccupancyMap, robot_radius: float = 0.15) -> dict[str, Any]:
+def summarize_scene(scene: Scene, occupancy: OccupancyMap, robot_radius: float = ROBOT_RADIUS) -> dict[str, Any]:
     """Summary of a scene for ``scene show`` / ``suite show``: family, seed, free share, obstacles, hash."""
     from scenegen.navigability import navigability
 

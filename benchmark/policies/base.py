@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 from benchmark.lidar import LidarConfig
+from scenegen.navigability import ROBOT_RADIUS
 
 __all__ = ["EpisodeInfo", "ObservationSpec", "Policy"]
 
@@ -59,7 +60,7 @@ class EpisodeInfo:
     control_period: float = 0.1
     v_max: float = 0.25
     w_max: float = 1.0
-    robot_radius: float = 0.15
+    robot_radius: float = ROBOT_RADIUS
 
 
 @runtime_checkable

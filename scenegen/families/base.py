@@ -9,6 +9,7 @@ import numpy as np
 import shapely
 
 from scenegen.errors import ConfigError
+from scenegen.navigability import ROBOT_RADIUS
 from scenegen.scene import Obstacle
 
 __all__ = ["FamilyConfig", "Layout", "boundary_walls", "check_interval", "check_range"]
@@ -34,7 +35,7 @@ class FamilyConfig:
     walls: bool = True
     wall_thickness: float = 0.1
     height: float = 0.5
-    robot_radius: float = 0.15
+    robot_radius: float = ROBOT_RADIUS
     min_free_share: float = 0.9
     max_tries: int = 100
 
