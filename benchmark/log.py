@@ -43,23 +43,11 @@ Choices worth knowing:
   (``EpisodeLog.local_map_steps`` says which).
 * Poses are stored as double position plus a quaternion; the reader returns yaw = atan2 of the quaternion,
   wrapped to (-pi, pi] and equal to the logged yaw within 1e-12 rad. Times read back as ``log_time / 1e9``.
-* Speed (issue 4: logging may cost <= 15 % of env throughput, ``perf/sim.py``; ``perf/mcap_log.py`` times the
-  logger alone): ~45 us per step with 360 beams and a 3 x 60 x 60 map on every step, open and close included
-  (the stock-writer version took ~80 us and cost the env ~28 %). Where it goes: chunk compression and CRC
-  (~15 us), the map's binary check and cell interleave (~10 us), per-episode open and close (~0.3 + ~0.8 ms).
-  What made it cheap, each measured:
-
-  - Messages are serialised by hand: a protobuf message is the concatenation of its fields, so constant fields
-    are encoded once and each step adds timestamp (encoded once per simulated time), pose (one ``struct.pack``),
-    packed ranges or cell bytes. Tests decode every message with the generic decoder built from the file's schema.
-  - ``_EpisodeWriter`` replaces ``mcap.writer.Writer`` (~5 us per message): it writes a step's records straight
-    into a reused chunk buffer and lays the file out exactly as the stock writer does (a test replays a log
-    through ``mcap.writer.Writer`` and gets the same bytes). Reusing the buffer matters most: a fresh 1 MiB buffer
-    per chunk cost ~25 us per env step in kernel page faults, invisible to Python profilers.
-  - What every episode of a run repeats is built once per process: FileDescriptorSets, Schema and Channel
-    records, the SceneUpdate and scene JSON (by scene content hash), the beam-angle JSON, the package version.
-  - zstd level -1 (see ``_ZSTD_LEVEL``) with a reused compressor.
-* Chunks are zstd-compressed (1 MiB uncompressed by default) with a CRC-32 each. A finished file has the full MCAP
+* Speed: the logger serialises the per-step messages by hand (constant fields encoded once) and writes chunks with
+  its own :class:`_EpisodeWriter`, which lays the file out byte for byte as ``mcap.writer.Writer`` does (a test
+  replays a log through the stock writer); ``perf/mcap_log.py`` measures it and keeps the history of what paid.
+* Chunks are zstd-compressed (level ``zstd_level``, default :data:`ZSTD_LEVEL`; 1 MiB uncompressed by default) with a
+  CRC-32 each. A finished file has the full MCAP
   summary (schemas, channels, statistics, chunk and metadata indexes, summary offsets) and message indexes. The
   logger always finishes the file (``close`` in ``__exit__``), so an episode that raised leaves a complete file;
   a process that was killed leaves a file without summary whose complete chunks are still readable.
@@ -137,6 +125,7 @@ __all__ = [
     "LOG_FORMAT_VERSION",
     "TOPICS",
     "WORLD_FRAME",
+    "ZSTD_LEVEL",
     "EpisodeLog",
     "EpisodeLogger",
     "read_episode",
@@ -174,8 +163,8 @@ _USER_METADATA = "scenebench"
 _LOG_METADATA = "scenebench.log"
 _STEP_TOPICS = ("/scan", "/tf", "/robot/pose", "/cmd_vel")
 _COMPRESSIONS = ("zstd", "lz4", "none")
-_ZSTD_LEVEL = -1
-"""zstd level of the chunks. On log chunks (float64 ranges and near-empty maps) the fast level -1 compresses
+ZSTD_LEVEL = -1
+"""Default zstd level of the chunks. On log chunks (float64 ranges and near-empty maps) the fast level -1 compresses
 ~35 % faster than the default 3 into ~6 % more bytes, and beats level 1 on both."""
 _LAYER_NAMES_3 = ("obstacle", "position", "goal")
 _MAP_DTYPES = ("uint8", "bool", "float32", "float64")
@@ -402,16 +391,15 @@ def _schema(schema_name: str) -> tuple[str, bytes]:
 _COMPRESSORS = threading.local()
 
 
-def _zstd_compress(data: bytes) -> bytes:
-    # One compressor per thread (they are not thread-safe), reused across episodes: a fresh one allocates its
-    # context on first use, ~35 us.
-    compressor = getattr(_COMPRESSORS, "zstd", None)
-    if compressor is None:
-        compressor = _COMPRESSORS.zstd = zstandard.ZstdCompressor(level=_ZSTD_LEVEL)
-    return compressor.compress(data)
-
-
-_COMPRESS = {"zstd": _zstd_compress, "lz4": lz4.frame.compress, "none": None}
+def _zstd_compress(level: int) -> Callable[[bytes], bytes]:
+    # One compressor per thread and level (they are not thread-safe), reused across episodes: a fresh one allocates
+    # its context on first use, ~35 us.
+    by_level = getattr(_COMPRESSORS, "zstd", None)
+    if by_level is None:
+        by_level = _COMPRESSORS.zstd = {}
+    if level not in by_level:
+        by_level[level] = zstandard.ZstdCompressor(level=level)
+    return by_level[level].compress
 
 # Record layouts packed by hand on the hot path (MCAP spec, "Message" and "Message Index"); the record length
 # counts the bytes after opcode and length. Pinned by the test that replays a log through mcap.writer.Writer.
@@ -461,13 +449,13 @@ class _EpisodeWriter:
     a log through the stock writer reproduces it byte for byte (a test does, with compression ``"none"``).
     """
 
-    def __init__(self, stream: BinaryIO, *, chunk_size: int, compression: str) -> None:
+    def __init__(self, stream: BinaryIO, *, chunk_size: int, compression: str, zstd_level: int = ZSTD_LEVEL) -> None:
         self._stream = stream
         self._buffer = _CHUNK_BUFFERS.pop() if _CHUNK_BUFFERS else bytearray()
         self._position = 0  # bytes written so far: the offset of the next record
         self._chunk_size = chunk_size
         self._compression = "" if compression == "none" else compression
-        self._compress = _COMPRESS[compression]
+        self._compress = {"zstd": _zstd_compress(zstd_level), "lz4": lz4.frame.compress, "none": None}[compression]
         self._schemas: list[bytes] = []  # Schema and Channel records, as written into the chunk and the summary
         self._channels: list[bytes] = []
         self._metadata_indexes: list[MetadataIndex] = []
@@ -685,6 +673,7 @@ class EpisodeLogger:
         local_map_resolution: Local-map cell size R, m/px.
         compression: Chunk compression, ``"zstd"``, ``"lz4"`` or ``"none"``.
         chunk_size: Uncompressed chunk size, bytes; a killed process loses at most the last chunk.
+        zstd_level: zstd level of the chunks (``compression="zstd"``): higher is smaller and slower.
 
     Raises:
         LogFormatError: A bad argument (named, with the value), or a metadata value that is not a str.
@@ -703,6 +692,7 @@ class EpisodeLogger:
         local_map_resolution: float = 0.05,
         compression: str = "zstd",
         chunk_size: int = 1 << 20,
+        zstd_level: int = ZSTD_LEVEL,
     ) -> None:
         self.path = Path(path)
         angles = np.asarray(lidar_angles, dtype=np.float64)
@@ -717,6 +707,11 @@ class EpisodeLogger:
         goal_xy = (float(goal[0]), float(goal[1]))
         if compression not in _COMPRESSIONS:
             raise LogFormatError(f"compression {compression!r} is unknown; use one of {sorted(_COMPRESSIONS)}")
+        if not (isinstance(zstd_level, int) and -(1 << 17) <= zstd_level <= zstandard.MAX_COMPRESSION_LEVEL):
+            raise LogFormatError(
+                f"zstd_level {zstd_level!r} must be an integer in [-131072, {zstandard.MAX_COMPRESSION_LEVEL}] (default"
+                f" {ZSTD_LEVEL}; negative is faster and larger)"
+            )
         for key, value in metadata.items():
             if not isinstance(key, str) or not isinstance(value, str):
                 raise LogFormatError(
@@ -733,7 +728,8 @@ class EpisodeLogger:
             self.path.unlink()
         self._file: BinaryIO = open(self.path, "wb")
         try:
-            self._writer = _EpisodeWriter(self._file, chunk_size=chunk_size, compression=compression)
+            self._writer = _EpisodeWriter(self._file, chunk_size=chunk_size, compression=compression,
+                                          zstd_level=zstd_level)  # fmt: skip
             self._writer.start(library=f"scenebench/{_package_version()} mcap-python")
             self._schema_ids: dict[str, int] = {}
             self._channels = {topic: self._register(topic, schema) for topic, schema in TOPICS.items()}

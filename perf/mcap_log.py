@@ -9,6 +9,23 @@ number of steps; the step inputs are prepared beforehand. The file size is repor
 against the 0.5 ms env step that the 15 % budget of the benchmark issue refers to (``perf/sim.py`` measures that
 budget on the env itself).
 
+What the logger costs and what made it cheap (history moved here from ``benchmark/log.py``; issue 4 allowed logging
+<= 15 % of env throughput, ``perf/sim.py`` measures that on the env): ~45 us per step with 360 beams and a
+3 x 60 x 60 map on every step, open and close included (the stock-writer version took ~80 us and cost the env ~28 %).
+Where it goes: chunk compression and CRC (~15 us), the map's binary check and cell interleave (~10 us), per-episode
+open and close (~0.3 + ~0.8 ms). Each of these was measured:
+
+- Messages are serialised by hand: a protobuf message is the concatenation of its fields, so constant fields are
+  encoded once and each step adds timestamp (encoded once per simulated time), pose (one ``struct.pack``), packed
+  ranges or cell bytes. Tests decode every message with the generic decoder built from the file's schema.
+- ``_EpisodeWriter`` replaces ``mcap.writer.Writer`` (~5 us per message): it writes a step's records straight into a
+  reused chunk buffer and lays the file out exactly as the stock writer does (a test replays a log through
+  ``mcap.writer.Writer`` and gets the same bytes). Reusing the buffer matters most: a fresh 1 MiB buffer per chunk
+  cost ~25 us per env step in kernel page faults, invisible to Python profilers.
+- What every episode of a run repeats is built once per process: FileDescriptorSets, Schema and Channel records, the
+  SceneUpdate and scene JSON (by scene content hash), the beam-angle JSON, the package version.
+- zstd level -1 (``benchmark.log.ZSTD_LEVEL``, ``EpisodeLogger(zstd_level=...)``) with a reused compressor.
+
     .venv/bin/python perf/mcap_log.py [--steps 2000] [--episode-steps 120] [--log-map-every 1] [--repeats 3]
 """
 
@@ -26,7 +43,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from benchmark.log import _ZSTD_LEVEL, EpisodeLogger, read_episode
+from benchmark.log import ZSTD_LEVEL, EpisodeLogger, read_episode
 from scenegen.scene import Obstacle, Scene
 
 ENV_STEP_S = 0.5e-3
@@ -114,7 +131,7 @@ def main() -> None:
                 "local_map": [3, 60, 60],
                 "episode_steps": args.episode_steps,
                 "log_map_every": args.log_map_every,
-                "compression": f"zstd level {_ZSTD_LEVEL}",
+                "compression": f"zstd level {ZSTD_LEVEL}",
                 "us_per_log_step": round(us, 1),
                 "bytes_per_1000_steps": round(size * 1000 / args.steps),
                 "overhead_vs_0_5ms_env_step": round(per_step / ENV_STEP_S, 3),

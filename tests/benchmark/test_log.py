@@ -19,7 +19,7 @@ from mcap.writer import CompressionType, Writer
 from mcap_protobuf.decoder import DecoderFactory
 
 from benchmark.errors import LogFormatError, ObservationError
-from benchmark.log import TOPICS, EpisodeLogger, read_episode
+from benchmark.log import TOPICS, ZSTD_LEVEL, EpisodeLogger, read_episode
 from scenegen.scene import Obstacle, Scene
 
 BEAMS = 360
@@ -478,3 +478,16 @@ def test_loggers_open_side_by_side_and_overwritten_files_read_back(tmp_path: Pat
         log = read_episode(path)
         assert log.complete and log.steps == 60
         _assert_prefix(log, ep, 60)
+
+
+def test_the_zstd_level_is_a_parameter_and_every_level_reads_back_the_same(tmp_path: Path) -> None:
+    ep = _episode(200, seed=4)
+    sizes = {}
+    for level in (-5, ZSTD_LEVEL, 9):
+        path = tmp_path / f"level{level}.mcap"
+        _write(path, ep, zstd_level=level)
+        sizes[level] = path.stat().st_size
+        _assert_prefix(read_episode(path), ep, 200)
+    assert sizes[9] < sizes[ZSTD_LEVEL] < sizes[-5]  # higher levels compress more
+    with pytest.raises(LogFormatError, match="zstd_level 99"):
+        _write(tmp_path / "bad.mcap", ep, zstd_level=99)
