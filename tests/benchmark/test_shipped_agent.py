@@ -1,5 +1,5 @@
-"""The shipped agent ``data/agents/dqn-local-map-a``: its files agree with each other, and its weights reproduce its
-shipped per-episode results when the runner plays them again."""
+"""The shipped agents ``data/agents/dqn-local-map-a`` and ``td3-local-map-a``: their files agree with each other, and
+their weights reproduce their shipped per-episode results when the runner plays them again."""
 
 from __future__ import annotations
 
@@ -14,40 +14,50 @@ import pytest
 from benchmark.results import summarize
 from benchmark.runner import RunConfig, run
 
-AGENT = Path(__file__).resolve().parents[2] / "data" / "agents" / "dqn-local-map-a"
+AGENTS = Path(__file__).resolve().parents[2] / "data" / "agents"
+AGENT = AGENTS / "dqn-local-map-a"
+SHIPPED = ("dqn-local-map-a", "td3-local-map-a")
 
 
-@pytest.fixture(scope="module")
-def shipped() -> pd.DataFrame:
-    return pd.read_csv(AGENT / "episodes.csv")
-
-
-def test_shipped_agent_is_small_and_its_files_agree(shipped: pd.DataFrame) -> None:
-    assert sum(p.stat().st_size for p in AGENT.rglob("*") if p.is_file()) < 5 * 2**20
-    meta = json.loads((AGENT / "config.json").read_text())
-    results = pd.read_csv(AGENT / "results.csv")
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_agent_is_small_and_its_files_agree(name: str) -> None:
+    agent = AGENTS / name
+    shipped = pd.read_csv(agent / "episodes.csv")
+    assert sum(p.stat().st_size for p in agent.rglob("*") if p.is_file()) < 5 * 2**20
+    meta = json.loads((agent / "config.json").read_text())
+    results = pd.read_csv(agent / "results.csv")
     # results.csv is the runner's summary of episodes.csv: 100 episodes in every paper12-v0 scene.
     expected = summarize(shipped)
     assert list(results["scene"]) == list("abcdefghijkl") and set(results["episodes"]) == {100}
     for column in ("sr", "sr_low", "sr_high", "spl", "collision", "timeout"):
         np.testing.assert_allclose(results[column], expected[column], atol=1e-4, err_msg=column)
     assert set(results["model_steps"]) == {meta["selected"]["global_step"]}
+    assert set(shipped["policy"]) == {f"{meta['config']['kind']}:data/agents/{name}"}
     # The visit grid counts every training step in the training scene (Eq. 13's input), including the steps of
-    # episodes that a phase's budget cut short (the curve only lists finished episodes).
-    curve = pd.read_csv(AGENT / "curve.csv")
+    # episodes that a phase's budget cut short (the curve only lists finished episodes): up to the chosen checkpoint
+    # in visits.npy when its checkpoints carried one, all of them in visits_last.npy.
+    curve = pd.read_csv(agent / "curve.csv")
     total = meta["config"]["total_steps"]
-    assert int(np.load(AGENT / "visits.npy").sum()) == total
+    upto = meta["selected"].get("visits_up_to_step")
+    assert int(np.load(agent / "visits.npy").sum()) == (total if upto is None else upto)
+    if upto is not None:
+        assert int(np.load(agent / "visits_last.npy").sum()) == total
     assert curve["total_steps"].is_monotonic_increasing and curve["total_steps"].iloc[-1] <= total
-    assert total - curve["steps"].sum() < 0.001 * total
+    # steps not in the curve: each env's unfinished last episode, at most T_max steps each
+    assert total - curve["steps"].sum() <= meta["config"].get("num_envs", 1) * meta["config"]["max_steps"]
 
 
-def test_shipped_weights_replay_the_shipped_episodes(shipped: pd.DataFrame, tmp_path: Path) -> None:
-    """Episodes 0-4 of scene a (four successes and one of the starts no constant-speed action escapes)."""
-    cfg = RunConfig(suite="paper12-v0", policy=f"dqn:{AGENT}", out=tmp_path / "run", scenes=("a",), episodes=5,
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_weights_replay_the_shipped_episodes(name: str, tmp_path: Path) -> None:
+    """Episodes 0-4 of scene a, replayed by the runner, give the shipped rows."""
+    agent = AGENTS / name
+    shipped = pd.read_csv(agent / "episodes.csv")
+    kind = json.loads((agent / "config.json").read_text())["config"]["kind"]
+    cfg = RunConfig(suite="paper12-v0", policy=f"{kind}:{agent}", out=tmp_path / "run", scenes=("a",), episodes=5,
                     mcap=False, isolate=False)  # fmt: skip
     rows = pd.read_parquet(run(cfg, progress=False) / "episodes.parquet").sort_values("episode")
     want = shipped[shipped["scene"] == "a"].sort_values("episode").head(5)
-    assert set(want["outcome"]) == {"success", "collision"}
+    assert (want["outcome"] == "success").any()
     for column in ("episode", "seed", "outcome", "steps"):
         assert rows[column].tolist() == want[column].tolist(), column
     for column in ("time_s", "path_length_m", "spl", "min_clearance_m"):
