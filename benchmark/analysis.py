@@ -484,7 +484,7 @@ def agent_ss_train(
     agent = Path(agent_dir)
     config = load_config(agent)
     kind = "dqn" if isinstance(config, DQNConfig) else "td3"
-    if config.curriculum:
+    if getattr(config, "curriculum", None):  # only DQN trains on curricula
         raise AnalysisError(f"agent {str(agent)!r} trained on a curriculum, which has no single training scene; "
                             "compute SS_train from a run with --train-run")  # fmt: skip
     train_scene = f"{config.suite}/{config.scene}"

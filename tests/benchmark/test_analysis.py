@@ -154,6 +154,18 @@ def test_a_run_of_another_suite_takes_ss_train_from_a_training_run(tiny_run, hel
         similarity_for_run(tiny_run, "paper12-v0/a", train_run=heldout_run, **FAST)
 
 
+def test_a_td3_agent_gets_its_ss_train_too(tmp_path) -> None:
+    # (ss-train read the DQN-only `curriculum` field and failed on every TD3 agent)
+    agent = tmp_path / "td3"
+    shutil.copytree(DATA_DIR / "agents" / "td3-local-map-a", agent,
+                    ignore=shutil.ignore_patterns("validation", "*.csv", "model_last.pt"))  # fmt: skip
+    record = agent_ss_train(agent, episodes=2, seed=5, work_dir=tmp_path / "work", progress=False,
+                            angles=FAST["angles"], max_maps=FAST["max_maps"])  # fmt: skip
+    assert record["episodes"] == 2 and record["n_maps"] >= 1 and 0.0 <= record["validation_sr"] <= 1.0
+    policies = set(pd.read_parquet(tmp_path / "work" / "run" / "episodes.parquet")["policy"])
+    assert policies == {f"td3:{agent}"}
+
+
 def test_an_agent_ships_its_ss_train_and_a_held_out_run_uses_it(tmp_path) -> None:
     agent = tmp_path / "agent"
     shutil.copytree(AGENT, agent, ignore=shutil.ignore_patterns("validation", "*.csv", "model_last.pt", "ss_train*"))
