@@ -15,7 +15,6 @@ from benchmark.results import summarize
 from benchmark.runner import RunConfig, run
 
 AGENTS = Path(__file__).resolve().parents[2] / "data" / "agents"
-AGENT = AGENTS / "dqn-local-map-a"
 SHIPPED = ("dqn-local-map-a", "td3-local-map-a")
 
 
@@ -64,15 +63,18 @@ def test_shipped_weights_replay_the_shipped_episodes(name: str, tmp_path: Path) 
         np.testing.assert_allclose(rows[column], want[column], rtol=1e-9, err_msg=column)
 
 
-def test_shipped_ss_train_is_accepted_on_a_held_out_run_with_the_default_settings(tmp_path: Path) -> None:
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_ss_train_is_accepted_on_a_held_out_run_with_the_default_settings(name: str, tmp_path: Path) -> None:
     from benchmark.analysis import similarity_for_run
 
-    record = json.loads((AGENT / "ss_train.json").read_text())
-    assert record["model_sha256"] == hashlib.sha256((AGENT / "model.pt").read_bytes()).hexdigest()
+    agent = AGENTS / name
+    kind = json.loads((agent / "config.json").read_text())["config"]["kind"]
+    record = json.loads((agent / "ss_train.json").read_text())
+    assert record["model_sha256"] == hashlib.sha256((agent / "model.pt").read_bytes()).hexdigest()
     assert record["episodes"] == 100 and record["n_maps"] > 1000
     out = tmp_path / "heldout"
-    run(RunConfig(suite="procedural-v0", scenes=("test-003",), episodes=1, policy=f"dqn:{AGENT}", out=out,
+    run(RunConfig(suite="procedural-v0", scenes=("test-003",), episodes=1, policy=f"{kind}:{agent}", out=out,
                   time_limit_s=20.0), progress=False)  # fmt: skip
-    table = similarity_for_run(out, "paper12-v0/a", AGENT, max_maps=1, progress=False)  # default spacing, angles
+    table = similarity_for_run(out, "paper12-v0/a", agent, max_maps=1, progress=False)  # default spacing, angles
     assert table["ss_train_source"].tolist() == ["agent-file"]
     assert table["ss_train"].iloc[0] == record["score"]["skip"]
