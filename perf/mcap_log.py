@@ -17,11 +17,12 @@ open and close (~0.3 + ~0.8 ms). Each of these was measured:
 
 - Messages are serialised by hand: a protobuf message is the concatenation of its fields, so constant fields are
   encoded once and each step adds timestamp (encoded once per simulated time), pose (one ``struct.pack``), packed
-  ranges or cell bytes. Tests decode every message with the generic decoder built from the file's schema.
-- ``_EpisodeWriter`` replaces ``mcap.writer.Writer`` (~5 us per message): it writes a step's records straight into a
-  reused chunk buffer and lays the file out exactly as the stock writer does (a test replays a log through
-  ``mcap.writer.Writer`` and gets the same bytes). Reusing the buffer matters most: a fresh 1 MiB buffer per chunk
-  cost ~25 us per env step in kernel page faults, invisible to Python profilers.
+  ranges or cell bytes. Tests decode every message with the generic decoder built from the file's schema, and
+  compare its bytes with the stock encoder's (``tests/benchmark/test_log_wire.py``).
+- ``benchmark.log.mcap_writer.EpisodeWriter`` replaces ``mcap.writer.Writer`` (~5 us per message): it writes a
+  step's records straight into a reused chunk buffer and lays the file out exactly as the stock writer does (a test
+  replays a log through ``mcap.writer.Writer`` and gets the same bytes). Reusing the buffer matters most: a fresh
+  1 MiB buffer per chunk cost ~25 us per env step in kernel page faults, invisible to Python profilers.
 - What every episode of a run repeats is built once per process: FileDescriptorSets, Schema and Channel records, the
   SceneUpdate and scene JSON (by scene content hash), the beam-angle JSON, the package version.
 - zstd level -1 (``benchmark.log.ZSTD_LEVEL``, ``EpisodeLogger(zstd_level=...)``) with a reused compressor.
