@@ -52,11 +52,11 @@ class DemoSettings:
     workers: int = 2
     max_maps: int = 40
     coarse: bool = True
-    protocol: str = "leaderboard-v1-dev"
+    protocol: str = "leaderboard-dev-v1"
 
     @classmethod
     def quick(cls) -> DemoSettings:
-        return cls(episodes=2, workers=2, max_maps=10, coarse=True, protocol="leaderboard-smoke")
+        return cls(episodes=2, workers=2, max_maps=10, coarse=True, protocol="leaderboard-smoke-v0")
 
 
 def find_agent() -> Path:

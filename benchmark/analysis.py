@@ -31,6 +31,9 @@ a percentile makes the default independent of how long the agent trained).
 Caching: each (policy, scene) SS, and each SS_global, is stored under ``RUN_DIR/cache/similarity/`` by a
 SHA-256 over the bytes of its episodes' MCAP files, the training map, the weights and every parameter, so a
 second call reads JSON instead of matching, and new or changed episodes recompute only their own group.
+
+Why one module of ~740 lines: similarity, complexity and the fit over a run share the run-folder reading, the
+content-hash cache and the rule for SS_train's source; the similarity matching itself is :mod:`metrics.similarity`.
 """
 
 from __future__ import annotations
@@ -78,8 +81,8 @@ from metrics.similarity import (
     visit_weights,
 )
 from scenegen.errors import MapFormatError
-from scenegen.mapio import OccupancyMap, same_resolution
 from scenegen.navigability import ROBOT_RADIUS, inflate
+from scenegen.occupancy import OccupancyMap, same_resolution
 from scenegen.suites import Suite, load_suite, write_suite
 
 __all__ = [

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from operator import itemgetter
 from typing import Any
 
@@ -14,6 +14,7 @@ import pybullet
 
 from benchmark.errors import WorldError
 from benchmark.raycast import SceneRaycaster
+from metrics.frozen_config import config_from_mapping
 from scenegen.scene import Scene
 
 __all__ = ["LIDAR_BACKENDS", "Lidar", "LidarConfig"]
@@ -65,12 +66,7 @@ class LidarConfig:
         Raises:
             WorldError: a key that is not a field (named, with the fields), or a value the fields' checks refuse.
         """
-        values = dict(values or {})
-        known = [f.name for f in fields(cls)]
-        unknown = sorted(set(values) - set(known))
-        if unknown:
-            raise WorldError(f"LiDAR settings {unknown} are unknown; the LiDAR's settings are {known}")
-        return cls(**values)
+        return config_from_mapping(cls, values, what="the LiDAR", error=WorldError)
 
     def angles(self) -> np.ndarray:
         """(beams,) float32 beam angles, rad, counter-clockwise from forward."""

@@ -20,8 +20,8 @@ from scipy import ndimage
 from scipy.sparse.csgraph import dijkstra
 
 from metrics.paths import grid_graph
-from scenegen.mapio import OccupancyMap
 from scenegen.navigability import inflate
+from scenegen.occupancy import OccupancyMap
 
 __all__ = ["GoalDistance"]
 

@@ -43,7 +43,7 @@ def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: boo
     """
     from leaderboard.protocol import get_protocol
 
-    get_protocol(protocol)
+    protocol = get_protocol(protocol).name  # the registered id, whatever spelling was given
     if evaluate:
         isolation(trusted_code)
     store = Store(db)
@@ -135,7 +135,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     p = add("submit", "validate, store and evaluate a submission folder or .tar.gz")
     p.add_argument("path")
-    p.add_argument("--protocol", default="leaderboard-v1", choices=list(PROTOCOLS))
+    p.add_argument("--protocol", default="leaderboard-v1", help=f"protocol id ({', '.join(PROTOCOLS.ids())})")
     p.add_argument("--queue", action="store_true", help="only queue it (a running server evaluates it)")
     p.add_argument("--trusted-code", action="store_true", help=TRUSTED_HELP)
     p.set_defaults(func=_cmd_submit)
@@ -158,7 +158,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = add("serve", "run the web leaderboard and its evaluation worker")
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)
-    p.add_argument("--protocol", default="leaderboard-v1", choices=list(PROTOCOLS), help="default upload protocol")
+    p.add_argument("--protocol", default="leaderboard-v1",
+                   help=f"default upload protocol ({', '.join(PROTOCOLS.ids())})")  # fmt: skip
     p.add_argument("--secret-file", default=None, help="operator secret of the test split (else the env vars)")
     p.add_argument("--trusted-code", action="store_true", help=TRUSTED_HELP)
     p.add_argument("--evaluators", type=int, default=1,

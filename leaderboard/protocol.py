@@ -6,10 +6,10 @@ Registered protocols (by versioned id, like suites):
   ``test-023`` (every family at every difficulty tier once), 5 episodes per scene, 120 s of simulated time per
   episode, 1 s of wall-clock per policy step; transferability against the reference training scene
   ``train-001`` (clutter-v0, easy).
-* ``leaderboard-v1-dev``: the same on the public ``dev`` split (``dev-000`` .. ``dev-023``), episodes 0..4 of
+* ``leaderboard-dev-v1``: the same on the public ``dev`` split (``dev-000`` .. ``dev-023``), episodes 0..4 of
   each scene and seeds from :func:`benchmark.runner.episode_seed` (base 0): anyone can reproduce it locally.
-* ``leaderboard-test``: 2 open scenes of the dev split x 2 episodes, 15 s limit and a coarse SS_global; for the
-  test-suite only (an evaluation takes seconds); ``leaderboard-smoke`` is its 1 scene x 1 episode x 5 s cousin.
+* ``leaderboard-test-v0``: 2 open scenes of the dev split x 2 episodes, 15 s limit and a coarse SS_global; for the
+  test-suite only (an evaluation takes seconds); ``leaderboard-smoke-v0`` is its 1 scene x 1 episode x 5 s cousin.
 
 The test split's scenes are published geometry, but *which* of each scene's 20 fixed episodes (start, goal)
 are run and the sensor-noise seed of each episode are drawn from an operator secret: HMAC-SHA256(secret,
@@ -23,7 +23,6 @@ never mixed silently. The policy process never sees the secret: its environment 
 
 from __future__ import annotations
 
-import difflib
 import hashlib
 import hmac
 import os
@@ -35,6 +34,7 @@ import numpy as np
 
 from benchmark.runner import EpisodeTask, episode_seed
 from leaderboard.errors import ProtocolError
+from metrics.registry import Registry
 from scenegen.suites import PROCEDURAL_LEVELS, Suite, load_suite
 
 __all__ = [
@@ -218,7 +218,7 @@ def _v1(split: str, name: str) -> Protocol:
 
 
 _TEST = Protocol(
-    name="leaderboard-test",
+    name="leaderboard-test-v0",
     suite="procedural-v0",
     split="dev",
     scenes=("dev-000", "dev-008"),
@@ -233,21 +233,27 @@ _TEST = Protocol(
     ss_angle_step=45,
 )
 
-PROTOCOLS: dict[str, Protocol] = {
-    "leaderboard-v1": _v1("test", "leaderboard-v1"),
-    "leaderboard-v1-dev": _v1("dev", "leaderboard-v1-dev"),
-    "leaderboard-test": _TEST,
-    "leaderboard-smoke": replace(
-        _TEST, name="leaderboard-smoke", scenes=("dev-000",), episodes_per_scene=1, time_limit_s=5.0
-    ),
-}
-"""Registered protocols by versioned id."""
+PROTOCOLS: Registry[Protocol] = Registry("protocol", ProtocolError)
+"""Registered protocols by versioned id (:class:`metrics.registry.Registry`; a bare name means the newest version).
+The ids before the one id grammar stay readable as deprecated aliases."""
+for _protocol, _tags in (
+    (_v1("test", "leaderboard-v1"), ("public",)),
+    (_v1("dev", "leaderboard-dev-v1"), ("public",)),
+    (_TEST, ("test",)),
+    (replace(_TEST, name="leaderboard-smoke-v0", scenes=("dev-000",), episodes_per_scene=1, time_limit_s=5.0),
+     ("test",)),
+):
+    PROTOCOLS.register(_protocol.name, _protocol, tags=_tags)
+for _old, _new in (("leaderboard-v1-dev", "leaderboard-dev-v1"), ("leaderboard-test", "leaderboard-test-v0"),
+                   ("leaderboard-smoke", "leaderboard-smoke-v0")):  # fmt: skip
+    PROTOCOLS.deprecate(_old, _new)
 
 
 def get_protocol(name: str) -> Protocol:
-    """The protocol ``name``; an unknown id suggests the nearest."""
-    if name not in PROTOCOLS:
-        near = difflib.get_close_matches(name, list(PROTOCOLS), n=1, cutoff=0.4)
-        hint = f"; did you mean {near[0]!r}?" if near else ""
-        raise ProtocolError(f"unknown protocol {name!r}{hint} (protocols: {', '.join(PROTOCOLS)})")
-    return PROTOCOLS[name]
+    """The protocol ``name`` (an id, a bare name for its newest version, or a deprecated id, which warns); an
+    unknown id suggests the nearest. Its ``.name`` is the registered id, the one to store.
+
+    Raises:
+        ProtocolError: unknown protocol.
+    """
+    return PROTOCOLS.get(name)

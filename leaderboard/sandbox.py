@@ -24,6 +24,9 @@ The child holds only its pipe (``spawn`` passes no other descriptor): no handle 
 runs in the evaluator, nor on the database. Messages from the child are unpickled by :class:`_SafeUnpickler`, which
 admits plain data and the two dataclasses of the observation declaration only, so a hostile child cannot run code
 in the evaluator through pickle. Killing the child also kills every process of its uid (forks included).
+
+Why one module of ~850 lines: the isolation layers only hold in the order :func:`enter_sandbox` applies them, and a
+reviewer of the security argument should find every layer, its fallback and its report in one file.
 """
 
 from __future__ import annotations

@@ -151,7 +151,7 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     Raises:
         SandboxUnavailable: ``worker`` on a machine where no sandbox isolates, without ``trusted_code``.
     """
-    get_protocol(default_protocol)
+    default_protocol = get_protocol(default_protocol).name
     if not isinstance(evaluators, int) or evaluators < 1:
         raise LeaderboardError(f"--evaluators {evaluators!r} must be an integer >= 1")
     if worker:
@@ -173,9 +173,8 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     app.state.worker = None
 
     def _accept(data: bytes, protocol: str | None, submitter: int) -> int:
-        name = protocol or default_protocol
         try:
-            get_protocol(name)
+            name = get_protocol(protocol or default_protocol).name  # stored as the registered id
         except LeaderboardError as err:
             raise HTTPException(400, str(err)) from None
         if len(data) > MAX_ARCHIVE_BYTES:
@@ -290,7 +289,8 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
 
     def _form(message: str = "") -> HTMLResponse:
         options = "".join(
-            f'<option value="{_e(p)}"{" selected" if p == default_protocol else ""}>{_e(p)}</option>' for p in PROTOCOLS
+            f'<option value="{_e(p)}"{" selected" if p == default_protocol else ""}>{_e(p)}</option>'
+            for p in PROTOCOLS.ids()
         )
         err = f'<p id="error" class="failed">{_e(message)}</p>' if message else ""
         return _page("Submit a policy", f'{err}<form method="post" action="/submit" enctype="multipart/form-data">'

@@ -103,6 +103,9 @@ of the five measures. The two sets give different numbers and cannot be swapped:
   orthogonal cells are occupied), with the start repeated, and a zero chord is an error.
 * Averaging: complexity averages each path's cells and then averages over episodes. BARN averages once over the
   entries of its single path, with duplicates counted each time (its start appears twice).
+
+Why one module of ~460 lines: it mirrors BARN's two source files function by function (measures, configuration
+space, A*), so that a reader can check it against them side by side; split, that correspondence would be lost.
 """
 
 from __future__ import annotations

@@ -19,6 +19,10 @@ angles with the defaults). Measured against the exact search over 1..360 degrees
 windows of the outline maps of 200 x 200 crops of each real map in ``shared/maps``, matched into that map and into
 a random box map): ``step=10, keep=3`` gave a per-template error of at most 0.0085 and an SS error of at most
 0.0008; ``keep=1`` at most 0.042 and 0.0038. The search can only under-estimate a score.
+
+Why one module of ~640 lines: it holds the paper's definitions, Eqs. 10-17, in one place, each next to its
+degenerate cases; the fast matchers that compute them live in ``metrics._matching`` and
+``metrics._corner_correlation`` and are checked against the OpenCV loop here.
 """
 
 from __future__ import annotations

@@ -1,4 +1,9 @@
-"""Statistics over result tables: pure functions (rliable-style) with documented formulas and seeded intervals."""
+"""Statistics over result tables: pure functions (rliable-style) with documented formulas and seeded intervals.
+
+Why one module of ~570 lines: the intervals (Wilson, bootstrap over scenes, quasi-binomial GLM), correlations and
+rankings here are short pure functions that the report quotes by name; they share the scene-level resampling and
+are read together when checking a reported figure.
+"""
 
 from __future__ import annotations
 

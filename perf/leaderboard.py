@@ -1,6 +1,6 @@
 """Leaderboard evaluation time and the sandbox's per-step overhead, side by side; prints one JSON line.
 
-The same episodes of a protocol (default ``leaderboard-v1-dev``: 24 scenes x 5 episodes, 120 s limit) with APF,
+The same episodes of a protocol (default ``leaderboard-dev-v1``: 24 scenes x 5 episodes, 120 s limit) with APF,
 each way in lock-step lanes of ``leaderboard.scoring.LANE_SLOTS`` episodes on one core:
 
 * ``in_process``: the policy in the evaluating process (no isolation; the floor);
@@ -12,7 +12,7 @@ each way in lock-step lanes of ``leaderboard.scoring.LANE_SLOTS`` episodes on on
 Per-step overheads are (wall - in_process wall) / env steps, in microseconds. ``rows_equal`` checks that the three
 ways gave the same outcome and step count in every episode.
 
-    .venv/bin/python perf/leaderboard.py [--protocol leaderboard-v1-dev] [--scenes 24]
+    .venv/bin/python perf/leaderboard.py [--protocol leaderboard-dev-v1] [--scenes 24]
 """
 
 from __future__ import annotations
@@ -64,7 +64,7 @@ def timed_lane(tasks: list, policy) -> tuple[float, list[tuple[str, int, str, in
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--protocol", default="leaderboard-v1-dev")
+    parser.add_argument("--protocol", default="leaderboard-dev-v1")
     parser.add_argument("--scenes", type=int, default=None, help="first N scenes of the protocol (default: all)")
     args = parser.parse_args()
     protocol = get_protocol(args.protocol)

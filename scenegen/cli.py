@@ -13,7 +13,8 @@ from tqdm import tqdm
 from scenegen.errors import ConfigError, ScenegenError
 from scenegen.export import export_scene, load_grid, load_occupancy, load_scene
 from scenegen.families import family_ids, generate_scene, get_family
-from scenegen.mapio import load_map, resample, same_resolution
+from scenegen.mapio import load_map
+from scenegen.occupancy import resample, same_resolution
 from scenegen.raster import rasterize
 from scenegen.render import write_montage
 from scenegen.suites import SUITES, build_suite, get_suite_spec, load_suite, suite_dir, summarize_scene
@@ -146,7 +147,7 @@ def _cmd_scene_show(args: argparse.Namespace) -> int:
         folder = path if path.is_dir() else path.parent
         occupancy = load_map(folder / "map.yaml") if (folder / "map.yaml").exists() else None
         if occupancy is None:
-            from scenegen.mapio import OccupancyMap
+            from scenegen.occupancy import OccupancyMap
 
             occupancy = OccupancyMap(rasterize(scene), 0.05, (0.0, 0.0, 0.0))
         info = summarize_scene(scene, occupancy)

@@ -22,6 +22,9 @@ SS_global values are cached by the content hashes of the two maps and the matche
      "params": {"stages": K, "window": 60, "stride": 20, "angle_step": 10, "complexity": "<measure>"},
      "stages": [{"stage": 0, "scenes": [{"id": "train-003", "suite": "procedural-v0", "path": "...",
                                           "ss_global": 0.71, "complexity": 0.12, "rank": 0}, ...]}, ...]}
+
+Why one module of ~480 lines: ordering, cover sets and generation to a similarity all rank pool scenes by the same
+SS_global values (:class:`SimilarityCache`, :func:`similarity_to`); the three are small once that is shared.
 """
 
 from __future__ import annotations

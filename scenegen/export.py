@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from scenegen.errors import SceneFormatError, ScenegenError
-from scenegen.mapio import OccupancyMap, load_map, save_map
+from scenegen.mapio import load_map, save_map
+from scenegen.occupancy import OccupancyMap
 from scenegen.raster import DEFAULT_RESOLUTION, rasterize
 from scenegen.scene import Scene, scene_from_json, scene_to_json
 from scenegen.urdf import write_urdf

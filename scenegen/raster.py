@@ -13,7 +13,7 @@ import math
 import numpy as np
 import shapely
 
-from scenegen.mapio import DEFAULT_RESOLUTION
+from scenegen.occupancy import DEFAULT_RESOLUTION
 from scenegen.scene import CIRCLE_KINDS, Obstacle, Scene
 
 __all__ = ["DEFAULT_RESOLUTION", "grid_shape", "pixel_centers", "rasterize"]

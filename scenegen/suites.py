@@ -12,11 +12,13 @@ materialised under ``data/suites/NAME/``::
 Published suites never change for a given ``-vN`` (procgen's rule); a test rebuilds a sample and compares bytes.
 Episodes of a scene are drawn from ``numpy.random.default_rng([seed, 1])``, a stream independent of the
 scene's own ``default_rng(seed)``.
+
+Why one module of ~450 lines: declaring, building and loading a suite share the folder layout and
+``suite.json`` fields above, and the tests that rebuild a suite byte for byte read them together.
 """
 
 from __future__ import annotations
 
-import difflib
 import hashlib
 import json
 import os
@@ -28,12 +30,14 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from metrics.registry import Registry
 from scenegen.episodes import Episode, episodes_from_json, episodes_to_json, sample_episodes
 from scenegen.errors import ScenegenError, SuiteError
 from scenegen.export import export_scene, load_scene
 from scenegen.families import generate_scene, get_family
-from scenegen.mapio import DEFAULT_RESOLUTION, OccupancyMap, load_map
+from scenegen.mapio import load_map
 from scenegen.navigability import ROBOT_RADIUS
+from scenegen.occupancy import DEFAULT_RESOLUTION, OccupancyMap
 from scenegen.scene import Scene
 
 __all__ = [
@@ -187,17 +191,21 @@ def _procedural() -> SuiteSpec:
     )
 
 
-SUITES: dict[str, Callable[[], SuiteSpec]] = {"paper12-v0": _paper12, "procedural-v0": _procedural}
-"""Registered suites by versioned name."""
+SUITES: Registry[Callable[[], SuiteSpec]] = Registry("suite", SuiteError)
+"""Registered suites by versioned name (a :class:`metrics.registry.Registry` of spec factories; a bare name means
+the newest version)."""
+SUITES.register("paper12-v0", _paper12, tags=("paper",), description="the paper's 12 scenes a-l")
+SUITES.register("procedural-v0", _procedural, tags=("procedural",), description="300 scenes over eight families")
 
 
 def get_suite_spec(name: str) -> SuiteSpec:
-    """The declared suite ``name``; an unknown name suggests the nearest one."""
-    if name not in SUITES:
-        near = difflib.get_close_matches(name, list(SUITES), n=1, cutoff=0.4)
-        hint = f"; did you mean {near[0]!r}?" if near else ""
-        raise SuiteError(f"unknown suite {name!r}{hint} (registered: {', '.join(sorted(SUITES))})")
-    return SUITES[name]()
+    """The declared suite ``name`` (an id, or a bare name for its newest version); an unknown name suggests the
+    nearest one.
+
+    Raises:
+        SuiteError: unknown suite.
+    """
+    return SUITES.get(name)()
 
 
 def suite_dir(name: str, root: str | os.PathLike[str] | None = None) -> Path:
@@ -315,7 +323,7 @@ def build_suite(
         The suite folder.
     """
     spec = get_suite_spec(name)
-    out = suite_dir(name, root)
+    out = suite_dir(spec.name, root)
     wanted = None if only is None else set(only)
     if wanted is not None and (missing := wanted - {s.id for s in spec.scenes}):
         raise SuiteError(f"suite {name} has no scene(s) {sorted(missing)}; see `scenebench suite show {name}`")
@@ -406,9 +414,7 @@ def load_suite(name_or_path: str | os.PathLike[str], root: str | os.PathLike[str
     """
     path = Path(name_or_path)
     if not (path / "suite.json").exists():
-        if str(name_or_path) not in SUITES:
-            get_suite_spec(str(name_or_path))  # raises with a suggestion
-        path = suite_dir(str(name_or_path), root)
+        path = suite_dir(SUITES.resolve(str(name_or_path)), root)  # an unknown name raises with a suggestion
     info_path = path / "suite.json"
     if not info_path.exists():
         raise SuiteError(

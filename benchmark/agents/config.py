@@ -7,10 +7,11 @@ CleanRL's (``dqn.py``, ``td3_continuous_action.py``), written down per field.
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import Any
 
 from benchmark.errors import BenchmarkError
+from metrics.frozen_config import config_from_mapping
 
 __all__ = [
     "PRESETS", "AgentConfigError", "DQNConfig", "TD3Config", "config_from_dict", "config_to_dict", "preset_config",
@@ -259,9 +260,4 @@ def config_from_dict(data: dict[str, Any]) -> AgentConfig:
     kind = data.pop("kind", None)
     if kind not in _KINDS:
         raise AgentConfigError(f"config kind {kind!r} is unknown; expected 'dqn' or 'td3'")
-    cls = _KINDS[kind]
-    known = {f.name for f in fields(cls)}
-    unknown = sorted(set(data) - known)
-    if unknown:
-        raise AgentConfigError(f"{kind} config has unknown key(s) {unknown}; known keys: {sorted(known)}")
-    return cls(**data)
+    return config_from_mapping(_KINDS[kind], data, what=f"the {kind} agent config", error=AgentConfigError)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from scenegen.mapio import OccupancyMap
+from scenegen.occupancy import OccupancyMap
 
 __all__ = ["VisitGrid"]
 

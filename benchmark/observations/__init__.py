@@ -13,7 +13,6 @@ in metres, for classic planners). The TD3 critic's fused input
 
 from __future__ import annotations
 
-import difflib
 from typing import Any
 
 from benchmark.errors import ObservationError
@@ -25,8 +24,11 @@ from benchmark.observations.minpool import IpaPRec, Minpool
 from benchmark.observations.scan import Scan
 from benchmark.observations.sparse import Sparse
 from benchmark.observations.vectors import GoalVector, VelocityVector
+from metrics.frozen_config import config_from_mapping
+from metrics.registry import Registry
 
 __all__ = [
+    "OBSERVATIONS",
     "Dense",
     "GoalVector",
     "IpaPRec",
@@ -45,34 +47,24 @@ __all__ = [
     "observation_names",
 ]
 
-_REGISTRY: dict[str, type] = {
-    cls.__dataclass_fields__["name"].default: cls
-    for cls in (
-        LocalMap,
-        Dense,
-        Sparse,
-        Minpool,
-        IpaPRec,
-        GoalVector,
-        VelocityVector,
-        LocalMapVa,
-        LocalMapOpVgVa,
-        LocalMapOVg,
-        Scan,
-    )
-}
+OBSERVATIONS: Registry[type[Observation]] = Registry("observation", ObservationError)
+"""Observation classes by versioned id (``local_map-v0``; the bare ``local_map`` that an ObservationSpec names
+means its newest version). Bump an observation's version whenever its arrays change for the same frame."""
+for _cls in (LocalMap, Dense, Sparse, Minpool, IpaPRec, GoalVector, VelocityVector, LocalMapVa, LocalMapOpVgVa,
+             LocalMapOVg, Scan):  # fmt: skip
+    OBSERVATIONS.register(f"{_cls.__dataclass_fields__['name'].default}-v0", _cls)
 
 
 def observation_names() -> tuple[str, ...]:
-    """The registered observation names, sorted."""
-    return tuple(sorted(_REGISTRY))
+    """The registered observation names (without version: each means its newest), sorted."""
+    return tuple(OBSERVATIONS.names())
 
 
 def get_observation(name: str, /, **settings: Any) -> Observation:
     """Build a registered observation.
 
     Args:
-        name: A name from :func:`observation_names`.
+        name: A name from :func:`observation_names`, or a versioned id (``local_map-v0``).
         **settings: The observation's settings (its dataclass fields, e.g. ``resolution``, ``kernel``).
 
     Returns:
@@ -82,16 +74,7 @@ def get_observation(name: str, /, **settings: Any) -> Observation:
         ObservationError: an unknown name (the nearest registered names are suggested), an unknown setting
             (the valid ones are listed) or a bad setting value.
     """
-    cls = _REGISTRY.get(name)
-    if cls is None:
-        close = difflib.get_close_matches(str(name), _REGISTRY, n=3, cutoff=0.5)
-        hint = f"did you mean {' or '.join(repr(c) for c in close)}? " if close else ""
-        raise ObservationError(f"unknown observation {name!r}; {hint}registered: {', '.join(observation_names())}.")
-    valid = setting_names(cls)
-    unknown = sorted(set(settings) - set(valid))
-    if unknown:
-        raise ObservationError(
-            f"observation {name!r} has no setting {', '.join(repr(k) for k in unknown)}; "
-            f"its settings are: {', '.join(valid) or '(none)'}."
-        )
-    return cls(**settings)
+    cls = OBSERVATIONS.get(name)
+    return config_from_mapping(
+        cls, settings, what=f"observation {name!r}", error=ObservationError, valid=setting_names(cls)
+    )

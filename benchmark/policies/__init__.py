@@ -1,4 +1,5 @@
-"""Policies by id: the baselines (``apf``, ``dwa``, ``straight``, ``random``), ``prefix:ARG`` loaders registered by
+"""Policies by id: the baselines (``apf-v0``, ``dwa-v0``, ``straight-v0``, ``random-v0``; a bare ``apf`` means the
+newest version, :data:`POLICIES`), ``prefix:ARG`` loaders registered by
 other modules (the DRL agents add ``dqn:AGENT_DIR`` and ``td3:AGENT_DIR``), ``module:factory``, or a Python file
 ``path/to/policy.py[:factory]`` (factory default ``make_policy``).
 
@@ -8,7 +9,6 @@ A factory is called with the keyword arguments given to :func:`load_policy` and 
 
 from __future__ import annotations
 
-import difflib
 import importlib
 import importlib.util
 import sys
@@ -18,8 +18,10 @@ from typing import Any
 
 from benchmark.errors import BenchmarkError
 from benchmark.policies.base import EpisodeInfo, ObservationSpec, Policy
+from metrics.registry import Registry
 
 __all__ = [
+    "POLICIES",
     "EpisodeInfo",
     "ObservationSpec",
     "Policy",
@@ -36,12 +38,16 @@ class PolicyLoadError(BenchmarkError, ValueError):
     """A policy id, module, file or factory that cannot be loaded, or an object that is not a policy."""
 
 
-_REGISTRY: dict[str, str | Callable[..., Any]] = {
-    "apf": "benchmark.policies.apf:make_apf",
-    "dwa": "benchmark.policies.dwa:make_dwa",
-    "straight": "benchmark.policies.simple:make_straight",
-    "random": "benchmark.policies.simple:make_random",
-}
+POLICIES: Registry[str | Callable[..., Any]] = Registry("policy", PolicyLoadError)
+"""Policy factories by versioned id (:class:`metrics.registry.Registry`; ``apf`` means the newest ``apf-vN``): a
+callable or a ``module:factory`` string, imported on use. Bump a policy's version when its actions change."""
+for _id, _factory_path, _description in (
+    ("apf-v0", "benchmark.policies.apf:make_apf", "artificial potential field on the scan"),
+    ("dwa-v0", "benchmark.policies.dwa:make_dwa", "dynamic window approach on the scan"),
+    ("straight-v0", "benchmark.policies.simple:make_straight", "turn to the goal, drive straight (no avoidance)"),
+    ("random-v0", "benchmark.policies.simple:make_random", "uniformly random commands"),
+):
+    POLICIES.register(_id, _factory_path, tags=("baseline",), description=_description)
 _PREFIXES: dict[str, str | Callable[..., Any]] = {
     # Trained DRL agents: dqn:AGENT_DIR / td3:AGENT_DIR (benchmark.agents; loads weights, no training code).
     "dqn": "benchmark.agents.policy:load_dqn_policy",
@@ -49,9 +55,13 @@ _PREFIXES: dict[str, str | Callable[..., Any]] = {
 }
 
 
-def register_policy(name: str, factory: str | Callable[..., Any]) -> None:
-    """Registers a policy id for a factory (a callable or a ``module:factory`` string, imported on use)."""
-    _REGISTRY[name] = factory
+def register_policy(policy_id: str, factory: str | Callable[..., Any]) -> None:
+    """Registers a policy id ``name-vN`` for a factory (a callable or a ``module:factory`` string, imported on use).
+
+    Raises:
+        ValueError: the id breaks the grammar or is taken (register a new version instead).
+    """
+    POLICIES.register(policy_id, factory, tags=("user",))
 
 
 def register_policy_prefix(prefix: str, loader: str | Callable[..., Any]) -> None:
@@ -61,7 +71,7 @@ def register_policy_prefix(prefix: str, loader: str | Callable[..., Any]) -> Non
 
 def policy_ids() -> list[str]:
     """Registered ids and ``prefix:`` forms."""
-    return sorted(_REGISTRY) + sorted(f"{p}:ARG" for p in _PREFIXES)
+    return POLICIES.ids() + sorted(f"{p}:ARG" for p in _PREFIXES)
 
 
 def _resolve(target: str | Callable[..., Any], what: str) -> Callable[..., Any]:
@@ -108,8 +118,8 @@ def resolve_policy(spec: str) -> None:
 def _factory(spec: str) -> tuple[Callable[..., Any], tuple[Any, ...]]:
     if not isinstance(spec, str) or not spec:
         raise PolicyLoadError(f"policy {spec!r} must be a non-empty string (an id, module:factory or file.py)")
-    if spec in _REGISTRY:
-        factory, args = _resolve(_REGISTRY[spec], f"policy {spec!r}"), ()
+    if spec in POLICIES:
+        factory, args = _resolve(POLICIES.get(spec), f"policy {spec!r}"), ()
     elif ":" in spec and spec.split(":", 1)[0] in _PREFIXES:
         prefix, arg = spec.split(":", 1)
         factory, args = _resolve(_PREFIXES[prefix], f"policy prefix {prefix!r}"), (arg,)
@@ -123,10 +133,9 @@ def _factory(spec: str) -> tuple[Callable[..., Any], tuple[Any, ...]]:
         elif ":" in spec:
             factory, args = _resolve(spec, f"policy {spec!r}"), ()
         else:
-            near = difflib.get_close_matches(spec, list(_REGISTRY), n=1, cutoff=0.4)
-            hint = f"; did you mean {near[0]!r}?" if near else ""
             raise PolicyLoadError(
-                f"unknown policy {spec!r}{hint} (ids: {', '.join(policy_ids())}; or module:factory, or path/to/file.py)"
+                f"{POLICIES.unknown_message(spec)}; prefixes {', '.join(f'{p}:ARG' for p in sorted(_PREFIXES))},"
+                " or module:factory, or path/to/file.py"
             )
     return factory, args
 

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import dataclasses
-import difflib
 from collections.abc import Mapping
 from typing import Any, TypeVar
 
 from benchmark.errors import BenchmarkError
+from metrics.frozen_config import config_from_mapping
 
 __all__ = ["PolicyError", "config_from_params"]
 
@@ -19,7 +18,8 @@ class PolicyError(BenchmarkError, ValueError):
 
 
 def config_from_params(policy: str, config_type: type[C], params: Mapping[str, Any]) -> C:
-    """``config_type(**params)``, naming unknown parameters (with a suggestion) instead of a bare TypeError.
+    """``config_type(**params)``, naming unknown parameters (with a suggestion) instead of a bare TypeError
+    (:func:`metrics.frozen_config.config_from_mapping`).
 
     Args:
         policy: Policy id for the message (``apf``).
@@ -29,12 +29,4 @@ def config_from_params(policy: str, config_type: type[C], params: Mapping[str, A
     Raises:
         PolicyError: a parameter that is not a field of ``config_type``.
     """
-    names = [f.name for f in dataclasses.fields(config_type)]  # type: ignore[arg-type]
-    unknown = sorted(set(params) - set(names))
-    if unknown:
-        hints = [
-            f"{u!r} (did you mean {m[0]!r}?)" if (m := difflib.get_close_matches(u, names, 1)) else repr(u)
-            for u in unknown
-        ]
-        raise PolicyError(f"{policy}: unknown parameter(s) {', '.join(hints)}; valid parameters: {names}")
-    return config_type(**params)
+    return config_from_mapping(config_type, params, what=f"policy {policy!r}", error=PolicyError)

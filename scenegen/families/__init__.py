@@ -1,29 +1,27 @@
-"""Registry of generator families by versioned id (``clutter-v0``), in the manner of Gymnasium's ``make``.
-
-A family is a short function ``build(config, rng) -> list[Obstacle]`` over a frozen config dataclass and a
-``numpy.random.Generator``. :func:`generate_scene` wraps it in bounded rejection sampling on navigability.
-Bump a family's ``-vN`` whenever its output for a given seed changes.
+"""Generator families by versioned id (``clutter-v0``, registry in :mod:`scenegen.families.registry`) and
+:func:`generate_scene`, which wraps a family's ``build`` in bounded rejection sampling on navigability.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import difflib
-import typing
-from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
+from metrics.frozen_config import config_from_mapping
 from scenegen.errors import ConfigError, SceneGenerationError
 from scenegen.families.base import FamilyConfig
+from scenegen.families.registry import FAMILIES, DrawRejected, Family, family_ids, get_family, register_family
 from scenegen.navigability import navigability
 from scenegen.raster import rasterize
-from scenegen.scene import Obstacle, Scene
+from scenegen.scene import Scene
 
 __all__ = [
+    "FAMILIES",
     "GENERATOR_VERSION",
+    "DrawRejected",
     "Family",
     "family_ids",
     "generate_scene",
@@ -36,72 +34,8 @@ GENERATOR_VERSION = "scenegen-0.1"
 """Recorded in every generated scene; families carry their own ``-vN``."""
 
 
-class DrawRejected(Exception):
-    """Raised by a family's ``build`` when a draw misses its config (e.g. a density it could not reach)."""
-
-
-BuildFn = Callable[[Any, np.random.Generator], list[Obstacle]]
-
-
-@dataclass(frozen=True)
-class Family:
-    """A registered generator family.
-
-    Attributes:
-        id: Versioned id, e.g. ``"clutter-v0"``.
-        config_type: Frozen dataclass of the family's parameters (a subclass of FamilyConfig).
-        build: ``build(config, rng) -> obstacles`` (boundary walls included).
-        description: One line for ``scenebench generate --help`` and docs.
-    """
-
-    id: str
-    config_type: type[FamilyConfig]
-    build: BuildFn
-    description: str
-
-
-_REGISTRY: dict[str, Family] = {}
-
-
-def register_family(family_id: str, config_type: type[FamilyConfig], description: str) -> Callable[[BuildFn], BuildFn]:
-    """Decorator that registers ``build`` under ``family_id``."""
-
-    def wrap(build: BuildFn) -> BuildFn:
-        if family_id in _REGISTRY:
-            raise ValueError(f"family {family_id!r} registered twice")
-        _REGISTRY[family_id] = Family(family_id, config_type, build, description)
-        return build
-
-    return wrap
-
-
-def family_ids() -> list[str]:
-    """Registered family ids, sorted."""
-    return sorted(_REGISTRY)
-
-
-def get_family(family_id: str) -> Family:
-    """The family registered as ``family_id``; a bare name (``clutter``) means its newest version.
-
-    Raises:
-        ConfigError: unknown id, with the nearest registered id suggested.
-    """
-    if family_id in _REGISTRY:
-        return _REGISTRY[family_id]
-    versions = sorted(
-        (k for k in _REGISTRY if k.rsplit("-v", 1)[0] == family_id), key=lambda k: int(k.rsplit("-v", 1)[1])
-    )
-    if versions:
-        return _REGISTRY[versions[-1]]
-    near = difflib.get_close_matches(
-        family_id, list(_REGISTRY) + [k.rsplit("-v", 1)[0] for k in _REGISTRY], n=1, cutoff=0.4
-    )
-    hint = f"; did you mean {near[0]!r}?" if near else ""
-    raise ConfigError(f"unknown scene family {family_id!r}{hint} (registered: {', '.join(family_ids())})")
-
-
 def make_config(family_id: str, overrides: Mapping[str, Any] | None = None) -> FamilyConfig:
-    """The family's config with ``overrides`` applied.
+    """The family's config with ``overrides`` applied (:func:`metrics.frozen_config.config_from_mapping`).
 
     Values may be given as strings (from ``--set key=value``) and are parsed by the field's type:
     ``int``, ``float``, ``bool`` (true/false/1/0), ``tuple[float, float]`` (``"0.3,1.0"``).
@@ -110,53 +44,9 @@ def make_config(family_id: str, overrides: Mapping[str, Any] | None = None) -> F
         ConfigError: unknown key (named, with the valid keys), ill-typed or out-of-range value.
     """
     family = get_family(family_id)
-    cls = family.config_type
-    hints = typing.get_type_hints(cls)
-    fields = {f.name for f in dataclasses.fields(cls)}
-    overrides = dict(overrides or {})
-    unknown = sorted(set(overrides) - fields)
-    if unknown:
-        raise ConfigError(f"unknown config key(s) {unknown} for family {family.id}; valid keys: {sorted(fields)}")
-    kwargs = {key: _coerce(family.id, key, value, hints[key]) for key, value in overrides.items()}
-    return cls(**kwargs)
-
-
-def _coerce(family_id: str, key: str, value: Any, hint: Any) -> Any:
-    """Parses/validates one override against its annotated type."""
-    where = f"{family_id} config key {key!r}"
-    origin = typing.get_origin(hint)
-    try:
-        if origin is tuple:
-            parts = value.split(",") if isinstance(value, str) else list(value)
-            kinds = typing.get_args(hint)
-            if len(parts) != len(kinds):
-                raise ValueError
-            return tuple(_scalar(p, k) for p, k in zip(parts, kinds, strict=True))
-        return _scalar(value, hint)
-    except (ValueError, TypeError):
-        raise ConfigError(f"{where}: {value!r} is not a valid {getattr(hint, '__name__', hint)}") from None
-
-
-def _scalar(value: Any, kind: type) -> Any:
-    if kind is bool:
-        if isinstance(value, bool):
-            return value
-        if isinstance(value, str) and value.lower() in {"true", "1", "yes", "false", "0", "no"}:
-            return value.lower() in {"true", "1", "yes"}
-        raise ValueError
-    if kind is int:
-        if isinstance(value, bool) or (isinstance(value, float) and not value.is_integer()):
-            raise ValueError
-        return int(value)
-    if kind is float:
-        if isinstance(value, bool):
-            raise ValueError
-        return float(value)
-    if kind is str:
-        if not isinstance(value, str):
-            raise ValueError
-        return value
-    raise TypeError
+    return config_from_mapping(
+        family.config_type, overrides, what=f"family {family.id}", error=ConfigError, parse_strings=True
+    )
 
 
 def generate_scene(

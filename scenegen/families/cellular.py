@@ -12,8 +12,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from scenegen.families import register_family
 from scenegen.families.base import FamilyConfig, Layout, check_range
+from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
 
 

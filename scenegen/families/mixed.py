@@ -8,9 +8,9 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from scenegen.families import register_family
 from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
 from scenegen.families.clutter import ClutterConfig, random_obstacle
+from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
 
 

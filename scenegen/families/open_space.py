@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenegen.families import register_family
 from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
+from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
 
 

@@ -136,7 +136,7 @@ def test_bad_settings_raise_clear_errors() -> None:
     with pytest.raises(ObservationError, match="local_map"):
         NavEnv("paper12-v0", "a", observation="local_mapp")
     # a misspelt LiDAR setting is named with the real ones (it was a bare TypeError from the dataclass)
-    with pytest.raises(WorldError, match=r"\['beam'\] are unknown.*'beams'"):
+    with pytest.raises(WorldError, match=r"unknown setting\(s\) 'beam'.*beams"):
         NavEnv("paper12-v0", "a", lidar={"beam": 720})
     with NavEnv("paper12-v0", "a") as env, pytest.raises(WorldError, match="episode"):
         env.reset(options={"episode": 100})

@@ -469,9 +469,9 @@ def test_unknown_name_suggests_the_nearest() -> None:
 
 
 def test_unknown_setting_is_named() -> None:
-    with pytest.raises(ObservationError, match=r"no setting 'kernal'.*resolution, width, height, kernel"):
+    with pytest.raises(ObservationError, match=r"unknown setting\(s\) 'kernal'.*resolution, width, height, kernel"):
         get_observation("local_map", kernal=3)
-    with pytest.raises(ObservationError, match="no setting 'name'"):
+    with pytest.raises(ObservationError, match=r"unknown setting\(s\) 'name'"):
         get_observation("dense", name="other")
 
 

@@ -220,7 +220,7 @@ def test_a_killed_evaluator_leaves_no_submission_code_behind(public_tmp: Path) -
     slow = GOOD_AGENT.replace("    def act(self, obs):\n", "    def act(self, obs):\n        import time\n"
                               "        time.sleep(0.5)\n")  # fmt: skip
     db = public_tmp / "lb.sqlite"
-    sid = submit(db, folder(public_tmp / "slow", "slow", slow), "leaderboard-smoke", evaluate=False,
+    sid = submit(db, folder(public_tmp / "slow", "slow", slow), "leaderboard-smoke-v0", evaluate=False,
                  trusted_code=True)["id"]  # fmt: skip
     store = Store(db)
     assert store.claim_next() == sid

@@ -22,6 +22,7 @@ from leaderboard.scoring import evaluate_submission
 from leaderboard.storage import Store
 from leaderboard.web import create_app
 from leaderboard.worker import Evaluator
+from metrics.registry import RegistryEntry
 from tests.leaderboard.helpers import GOOD_AGENT, folder
 
 
@@ -91,10 +92,11 @@ SLOW = GOOD_AGENT.replace("    def act(self, obs):\n", "    def act(self, obs):\
 
 def test_the_protocols_deadline_stops_a_slow_policy_mid_episode(public_tmp: Path, monkeypatch) -> None:
     # 0.5 s per step is within the 1 s step limit; the one 5 s episode takes 50 steps, 25 s: past the 12 s deadline
-    smoke = protocol_module.PROTOCOLS["leaderboard-smoke"]
-    monkeypatch.setitem(protocol_module.PROTOCOLS, "leaderboard-smoke", dataclasses.replace(smoke, max_wall_s=12.0))
+    smoke = protocol_module.get_protocol("leaderboard-smoke-v0")
+    entry = RegistryEntry("leaderboard-smoke-v0", dataclasses.replace(smoke, max_wall_s=12.0))
+    monkeypatch.setitem(protocol_module.PROTOCOLS._entries, "leaderboard-smoke-v0", entry)
     db = public_tmp / "lb.sqlite"
-    sid = submit(db, folder(public_tmp / "slow", "slow", SLOW), "leaderboard-smoke", evaluate=False,
+    sid = submit(db, folder(public_tmp / "slow", "slow", SLOW), "leaderboard-smoke-v0", evaluate=False,
                  trusted_code=True)["id"]  # fmt: skip
     started = time.monotonic()
     result = evaluate_submission(Store(db), sid, trusted_code=True)
@@ -110,10 +112,10 @@ QUICK = GOOD_AGENT.replace("    def act(self, obs):\n", "    def act(self, obs):
 
 def test_two_evaluators_evaluate_two_submissions_side_by_side_once_each(public_tmp: Path) -> None:
     db = public_tmp / "lb.sqlite"
-    ids = [submit(db, folder(public_tmp / f"q{i}", f"q{i}", QUICK), "leaderboard-smoke", evaluate=False,
+    ids = [submit(db, folder(public_tmp / f"q{i}", f"q{i}", QUICK), "leaderboard-smoke-v0", evaluate=False,
                   trusted_code=True)["id"] for i in range(2)]  # fmt: skip
     store = Store(db)
-    with TestClient(create_app(db, default_protocol="leaderboard-smoke", trusted_code=True, evaluators=2,
+    with TestClient(create_app(db, default_protocol="leaderboard-smoke-v0", trusted_code=True, evaluators=2,
                                poll_s=0.2)):  # fmt: skip
         deadline = time.time() + 300
         while time.time() < deadline and any(store.submission(i)["status"] in ("queued", "running") for i in ids):

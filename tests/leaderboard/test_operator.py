@@ -64,7 +64,7 @@ def test_an_ordinary_operator_without_isolation_is_refused_and_trusted_code_is_m
     db = home / "lb.sqlite"
     # no bubblewrap on PATH and not root: nothing can isolate the code
     env = {"PATH": "/nonexistent", "HOME": str(home), "SCENEBENCH_LEADERBOARD_SECRET": SECRET}
-    args = ["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke", "--db", str(db)]
+    args = ["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke-v0", "--db", str(db)]
     refused = _cli(args, OPERATOR_UID, env)
     assert refused.returncode == 2, refused.stderr
     line = refused.stderr.strip()
@@ -93,7 +93,7 @@ def test_an_ordinary_operator_with_bubblewrap_evaluates_in_isolation(public_tmp:
         os.chown(path, OPERATOR_UID, OPERATOR_UID)
     env = {"PATH": os.environ["PATH"], "HOME": str(home), "SCENEBENCH_LEADERBOARD_SECRET": SECRET,
            "SCENEBENCH_LEADERBOARD_SECRET_FILE": str(secret_file)}  # fmt: skip
-    done = _cli(["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke", "--db", str(db)],
+    done = _cli(["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke-v0", "--db", str(db)],
                 OPERATOR_UID, env)  # fmt: skip
     assert done.returncode == 1, done.stderr  # the hostile policy fails to load: its report is the reason
     record = Store(db).submission(1)

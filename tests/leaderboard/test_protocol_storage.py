@@ -32,7 +32,7 @@ def test_test_split_episodes_come_from_the_secret():
 
 
 def test_dev_protocol_is_public_and_tiered():
-    protocol = get_protocol("leaderboard-v1-dev")
+    protocol = get_protocol("leaderboard-dev-v1")
     suite = load_suite(protocol.suite)
     assert protocol.episodes(suite, None)[:2] == protocol.episodes(suite, b"anything")[:2]
     tiers = [protocol.tier(suite, s) for s in protocol.scenes]
@@ -68,7 +68,7 @@ def test_concurrent_writers_lose_nothing_and_tokens_are_hashed(tmp_path):
 
     def add() -> None:
         for _ in range(10):
-            ids.append(store.add_submission(m, b"data", "leaderboard-test", store.submitter_for_token(token)))
+            ids.append(store.add_submission(m, b"data", "leaderboard-test-v0", store.submitter_for_token(token)))
 
     threads = [threading.Thread(target=add) for _ in range(8)]
     for t in threads:
@@ -84,7 +84,7 @@ def test_concurrent_writers_lose_nothing_and_tokens_are_hashed(tmp_path):
 
 def test_claiming_one_submission_sets_running_and_started_at_once(tmp_path):
     store = Store(tmp_path / "lb.sqlite")
-    sid = store.add_submission(parse_manifest(manifest("one")), b"data", "leaderboard-test")
+    sid = store.add_submission(parse_manifest(manifest("one")), b"data", "leaderboard-test-v0")
     assert store.submission(sid)["started_at"] is None
     before = time.time()
     results: list[bool] = []
@@ -101,7 +101,7 @@ def test_claiming_one_submission_sets_running_and_started_at_once(tmp_path):
 
 def test_exports_are_valid_csv_and_json(tmp_path):
     store = Store(tmp_path / "lb.sqlite")
-    sid = store.add_submission(parse_manifest(manifest("exp")), b"data", "leaderboard-test")
+    sid = store.add_submission(parse_manifest(manifest("exp")), b"data", "leaderboard-test-v0")
     store.fail(sid, "because")
     doc = json.loads(store.export_json())
     assert doc["submissions"][0]["reason"] == "because" and doc["schema_version"] == SCHEMA_VERSION

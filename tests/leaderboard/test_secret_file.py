@@ -32,7 +32,7 @@ def test_serve_secret_file_stays_hidden_from_every_submission_and_never_reaches_
     script = Path(sys.executable).with_name("scenebench")
     env = {"PATH": "/nonexistent", "HOME": str(public_tmp)}
     server = subprocess.Popen([str(script), "leaderboard", "serve", "--db", str(db), "--port", str(port),
-                               "--secret-file", str(secret_file), "--protocol", "leaderboard-smoke"], env=env,
+                               "--secret-file", str(secret_file), "--protocol", "leaderboard-smoke-v0"], env=env,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
     try:
         url = f"http://127.0.0.1:{port}"
@@ -41,7 +41,7 @@ def test_serve_secret_file_stays_hidden_from_every_submission_and_never_reaches_
         ids = []
         for i in range(2):  # the second one runs in the same long-lived evaluator as the first
             r = httpx.post(url + "/api/submissions", files={"file": ("s.tar.gz", submission(f"reader{i}", agent))},
-                           data={"protocol": "leaderboard-smoke"}, headers={"Authorization": f"Bearer {token}"},
+                           data={"protocol": "leaderboard-smoke-v0"}, headers={"Authorization": f"Bearer {token}"},
                            timeout=60)  # fmt: skip
             assert r.status_code == 201, r.text
             ids.append(r.json()["id"])

@@ -1,6 +1,6 @@
 """The running leaderboard: uvicorn on a free port with its worker, driven over HTTP and by headless Chromium.
 
-Real evaluations (PyBullet + the sandbox) on the small ``leaderboard-smoke``/``leaderboard-test`` protocols.
+Real evaluations (PyBullet + the sandbox) on the small ``leaderboard-smoke-v0``/``leaderboard-test-v0`` protocols.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ CHROMIUM = shutil.which("chromium")
 def server(tmp_path_factory):
     db = tmp_path_factory.mktemp("lb") / "leaderboard.sqlite"
     token = Store(db).add_token("tester")
-    app = create_app(db, default_protocol="leaderboard-smoke", poll_s=0.5)
+    app = create_app(db, default_protocol="leaderboard-smoke-v0", poll_s=0.5)
     port = free_port()
     srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
     thread = threading.Thread(target=srv.run, daemon=True)
@@ -42,7 +42,7 @@ def server(tmp_path_factory):
     thread.join(10)
 
 
-def _post(server, data: bytes, token: str | None, protocol: str = "leaderboard-smoke") -> httpx.Response:
+def _post(server, data: bytes, token: str | None, protocol: str = "leaderboard-smoke-v0") -> httpx.Response:
     headers = {"Authorization": f"Bearer {token}"} if token else {}
     return httpx.post(server["url"] + "/api/submissions", files={"file": ("s.tar.gz", data)},
                       data={"protocol": protocol}, headers=headers, timeout=30)  # fmt: skip
@@ -131,13 +131,13 @@ def test_browser_upload_waits_for_done_and_sees_it_ranked(server, tmp_path):
             page.goto(server["url"] + "/submit")
             page.set_input_files("#file", str(path))
             page.fill("#token", server["token"])
-            page.select_option("#protocol", "leaderboard-test")
+            page.select_option("#protocol", "leaderboard-test-v0")
             page.click("#upload")
             page.wait_for_url("**/submissions/*")
             expect(page.locator("#status")).to_have_text("done", timeout=180_000)
             assert page.locator("#scenes tbody tr").count() == 2
             assert page.locator("#sr-vs-ss circle").count() == 2
-            page.goto(server["url"] + "/?protocol=leaderboard-test")
+            page.goto(server["url"] + "/?protocol=leaderboard-test-v0")
             row = page.locator("#leaderboard tbody tr", has_text="browser-entry")
             assert row.count() == 1 and row.locator("td").first.text_content().strip() == "1"
             page.locator("#leaderboard th", has_text="SR").first.click()  # sorting keeps the row

@@ -142,13 +142,15 @@ def test_unknown_family_suggests_the_nearest() -> None:
 
 
 def test_bare_name_resolves_to_the_newest_version(monkeypatch: pytest.MonkeyPatch) -> None:
-    from scenegen import families
+    from metrics.registry import RegistryEntry
+    from scenegen.families import FAMILIES
 
     assert get_family("clutter").id == "clutter-v0"
     base = get_family("clutter-v0")
     # Versions compare as numbers: v10 is newer than v2.
     for version in ("clutter-v2", "clutter-v10"):
-        monkeypatch.setitem(families._REGISTRY, version, Family(version, base.config_type, base.build, "test"))
+        family = Family(version, base.config_type, base.build, "test")
+        monkeypatch.setitem(FAMILIES._entries, version, RegistryEntry(version, family))  # removed after the test
     assert get_family("clutter").id == "clutter-v10"
     assert get_family("clutter-v2").id == "clutter-v2"
 
