@@ -8,6 +8,10 @@ unknown keys, text values and their types are checked in one place and reported 
     unknown setting(s) 'densty' of family clutter-v0 (did you mean 'density'?); valid settings: density, ...
     setting 'density' of family clutter-v0: 'lots' is not a valid float
 
+Bounds live with the fields: ``density: float = bounded(0.2, 0.0, 0.6)`` declares a field, its default and its
+closed range (an ``interval=True`` field is a ``(lo, hi)`` pair inside the range), and :func:`check_bounds` in the
+config's ``__post_init__`` checks every such field at once; bounds that depend on other fields stay in code.
+
 Each caller passes its package's error type (all rooted in :class:`metrics.errors.ScenebenchError`), so callers
 keep catching what they caught before. It lives in ``metrics``, the lowest package, so every package can use it.
 """
@@ -16,12 +20,13 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import math
 import types
 import typing
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any, TypeVar
 
-__all__ = ["config_from_mapping", "parse_text", "unknown_keys_message"]
+__all__ = ["bounded", "check_bounds", "check_in_range", "config_from_mapping", "parse_text", "unknown_keys_message"]
 
 C = TypeVar("C")
 
@@ -164,3 +169,40 @@ def _checked_type(value: Any, hint: Any) -> Any:
             raise ValueError
         return value
     return value  # a type with no rule here (a nested config): its own __post_init__ checks it
+
+
+def bounded(default: Any, low: float | None = None, high: float | None = None, *, interval: bool = False) -> Any:
+    """A dataclass field with default ``default`` whose value must lie in ``[low, high]`` (None: unbounded), checked
+    by :func:`check_bounds`; with ``interval`` the value is a pair ``(lo, hi)`` with ``low <= lo <= hi <= high``."""
+    return dataclasses.field(default=default, metadata={"bounds": (low, high), "interval": interval})
+
+
+def check_bounds(config: Any, error: Callable[[str], Exception]) -> None:
+    """Checks every field of ``config`` declared with :func:`bounded`, in field order.
+
+    Raises:
+        The ``error`` type, naming the config type, the field, its value and the range to use.
+    """
+    for f in dataclasses.fields(config):
+        if "bounds" not in f.metadata:
+            continue
+        low, high = f.metadata["bounds"]
+        value = getattr(config, f.name)
+        where = f"{type(config).__name__}.{f.name} = {value!r}"
+        if f.metadata["interval"]:
+            lo, hi = value
+            if not ((low is None or low <= lo) and lo <= hi and (high is None or hi <= high)):
+                raise error(f"{where} is not an interval lo <= hi within [{low}, {high or 'inf'}]")
+            continue
+        check_in_range(f"{type(config).__name__}.{f.name}", value, low, high, error)
+
+
+def check_in_range(
+    where: str, value: Any, low: float | None, high: float | None, error: Callable[[str], Exception]
+) -> None:
+    """Raises ``error`` unless ``value`` is a finite number in ``[low, high]`` (None: unbounded); ``where`` names it
+    (``"ClutterConfig.density"``)."""
+    finite = isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+    if not finite or (low is not None and value < low) or (high is not None and value > high):
+        bounds = f"[{low if low is not None else '-inf'}, {high if high is not None else 'inf'}]"
+        raise error(f"{where} = {value!r} is out of range; use a value in {bounds}")

@@ -20,19 +20,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from benchmark.policies.base import EpisodeInfo
 from benchmark.policies.errors import PolicyError, config_from_params
-from benchmark.policies.simple import DEFAULT_EPISODE, check_positive, robot_limits, scan_spec
+from benchmark.policies.scan_policy import ScanPolicy, ScanPolicyConfig, check_positive
 
 __all__ = ["APF", "APFConfig", "make_apf"]
 
 
 @dataclass(frozen=True)
-class APFConfig:
+class APFConfig(ScanPolicyConfig):
     """Parameters of the potential field.
 
     Attributes:
@@ -44,11 +44,12 @@ class APFConfig:
         slow_distance: m; forward speed is reduced when an endpoint in the corridor ahead is closer than this.
         stop_distance: m; forward speed is zero when an endpoint in the corridor ahead is this close (surface).
         margin: m added to the robot radius for the width of the corridor ahead.
-        v_max: m/s cap on the forward speed; None uses the robot's v_max (from the episode, 0.25 by default).
-        w_max: rad/s cap on the turn rate; None uses the robot's w_max (1.0 by default).
-        beams: LiDAR beams of the observation.
-        range_max: LiDAR range, m; beams at this range carry no return and do not repel.
+
+    With the caps ``v_max``, ``w_max`` and the LiDAR ``beams``, ``range_max`` of :class:`ScanPolicyConfig`; beams at
+    ``range_max`` carry no return and do not repel.
     """
+
+    policy: ClassVar[str] = "apf"
 
     k_att: float = 1.0
     d_sat: float = 1.0
@@ -58,12 +59,9 @@ class APFConfig:
     slow_distance: float = 0.5
     stop_distance: float = 0.05
     margin: float = 0.05
-    v_max: float | None = None
-    w_max: float | None = None
-    beams: int = 360
-    range_max: float = 3.5
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         check_positive(
             "apf",
             k_att=self.k_att,
@@ -72,9 +70,6 @@ class APFConfig:
             d0=self.d0,
             k_w=self.k_w,
             slow_distance=self.slow_distance,
-            v_max=self.v_max,
-            w_max=self.w_max,
-            range_max=self.range_max,
         )
         if not 0 <= self.stop_distance < self.slow_distance or not self.margin >= 0:
             raise PolicyError(
@@ -83,17 +78,17 @@ class APFConfig:
             )
 
 
-class APF:
+class APF(ScanPolicy):
     """Potential-field policy on the ``scan`` observation; see the module docstring for the equations."""
 
+    config: APFConfig
+
     def __init__(self, config: APFConfig | None = None) -> None:
-        self.config = config or APFConfig()
-        self.observation = scan_spec(self.config.beams, self.config.range_max)
-        self.reset(DEFAULT_EPISODE)
+        super().__init__(config or APFConfig())
 
     def reset(self, episode: EpisodeInfo) -> None:
         """Starts an episode: reads the robot's limits and radius."""
-        self._v_max, self._w_max = robot_limits(episode, self.config.v_max, self.config.w_max)
+        super().reset(episode)
         self._radius = float(episode.robot_radius)
 
     def force(self, observation: dict[str, Any]) -> np.ndarray:

@@ -26,13 +26,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from benchmark.policies.base import EpisodeInfo
 from benchmark.policies.errors import PolicyError, config_from_params
-from benchmark.policies.simple import DEFAULT_EPISODE, check_positive, robot_limits, scan_spec
+from benchmark.policies.scan_policy import ScanPolicy, ScanPolicyConfig, check_positive
 
 __all__ = ["DWA", "DWAConfig", "Window", "make_dwa"]
 
@@ -40,7 +40,7 @@ TWO_PI = 2 * math.pi
 
 
 @dataclass(frozen=True)
-class DWAConfig:
+class DWAConfig(ScanPolicyConfig):
     """Parameters of the dynamic window.
 
     The paper's robot tracks commands instantly (no acceleration limits); ``accel_v`` and ``accel_w`` are then
@@ -58,11 +58,11 @@ class DWAConfig:
         clearance_cap: m; free distances above this score as this (the term saturates); at least
             v_max * horizon in effect, so that every arc of the horizon is checked.
         margin: m added to the robot radius in the collision check.
-        v_max: m/s cap on the forward speed; None uses the robot's v_max (from the episode, 0.25 by default).
-        w_max: rad/s cap on the turn rate; None uses the robot's w_max (1.0 by default).
-        beams: LiDAR beams of the observation.
-        range_max: LiDAR range, m; beams at this range carry no return.
+
+    With the caps ``v_max``, ``w_max`` and the LiDAR ``beams``, ``range_max`` of :class:`ScanPolicyConfig`.
     """
+
+    policy: ClassVar[str] = "dwa"
 
     accel_v: float = 1.0
     accel_w: float = 5.0
@@ -74,21 +74,15 @@ class DWAConfig:
     speed_weight: float = 0.3
     clearance_cap: float = 2.0
     margin: float = 0.03
-    v_max: float | None = None
-    w_max: float | None = None
-    beams: int = 360
-    range_max: float = 3.5
 
     def __post_init__(self) -> None:
+        super().__post_init__()
         check_positive(
             "dwa",
             accel_v=self.accel_v,
             accel_w=self.accel_w,
             horizon=self.horizon,
             clearance_cap=self.clearance_cap,
-            v_max=self.v_max,
-            w_max=self.w_max,
-            range_max=self.range_max,
         )
         for name in ("v_samples", "w_samples"):
             value = getattr(self, name)
@@ -116,17 +110,17 @@ class Window:
     w_hi: float
 
 
-class DWA:
+class DWA(ScanPolicy):
     """Dynamic-window policy on the ``scan`` observation; see the module docstring for the algorithm."""
 
+    config: DWAConfig
+
     def __init__(self, config: DWAConfig | None = None) -> None:
-        self.config = config or DWAConfig()
-        self.observation = scan_spec(self.config.beams, self.config.range_max)
-        self.reset(DEFAULT_EPISODE)
+        super().__init__(config or DWAConfig())
 
     def reset(self, episode: EpisodeInfo) -> None:
         """Starts an episode: reads the robot's limits, radius and control period."""
-        self._v_max, self._w_max = robot_limits(episode, self.config.v_max, self.config.w_max)
+        super().reset(episode)
         self._radius = float(episode.robot_radius)
         self._dt = float(episode.control_period)
 

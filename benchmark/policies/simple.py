@@ -8,13 +8,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
-from benchmark.lidar import LidarConfig
-from benchmark.policies.base import EpisodeInfo, ObservationSpec
+from benchmark.policies.base import EpisodeInfo
 from benchmark.policies.errors import PolicyError, config_from_params
+from benchmark.policies.scan_policy import (
+    DEFAULT_EPISODE,
+    ScanPolicy,
+    ScanPolicyConfig,
+    check_positive,
+    robot_limits,
+    scan_spec,
+)
 
 __all__ = [
     "DEFAULT_EPISODE",
@@ -28,81 +35,45 @@ __all__ = [
     "scan_spec",
 ]
 
-DEFAULT_EPISODE = EpisodeInfo(suite="", scene="", episode=0, seed=0)
-"""The episode a policy assumes before its first ``reset``: the paper's robot (0.25 m/s, 1 rad/s, r 0.15 m, 0.1 s)."""
-
-
-def scan_spec(beams: int, range_max: float, fov_deg: float = 360.0) -> ObservationSpec:
-    """The ``scan`` observation of a LiDAR with ``beams`` beams over ``fov_deg`` degrees reaching ``range_max`` m."""
-    return ObservationSpec(
-        "scan",
-        {"beams": beams, "range_max": range_max},
-        LidarConfig(beams=beams, fov_deg=fov_deg, range_max=range_max),
-    )
-
-
-def robot_limits(episode: EpisodeInfo, v_cap: float | None, w_cap: float | None) -> tuple[float, float]:
-    """(v_max m/s, w_max rad/s): the episode's robot limits, lowered to a policy's own caps where it has them."""
-    v_max = episode.v_max if v_cap is None else min(v_cap, episode.v_max)
-    w_max = episode.w_max if w_cap is None else min(w_cap, episode.w_max)
-    return float(v_max), float(w_max)
-
-
-def check_positive(policy: str, **values: float | None) -> None:
-    """Raises PolicyError for a value that is not None and not a finite number > 0."""
-    for name, value in values.items():
-        if value is not None and not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-            raise PolicyError(f"{policy}: parameter {name}={value!r} must be a finite number > 0")
-
 
 @dataclass(frozen=True)
-class StraightConfig:
+class StraightConfig(ScanPolicyConfig):
     """Parameters of ``straight``.
 
     Attributes:
         heading_tolerance: rad; turn in place until the goal bearing |alpha| is below this, then drive.
         resume_turn: rad; while driving, go back to turning in place when |alpha| exceeds this.
         k_w: 1/s; turn rate per radian of bearing (w = k_w * alpha, clipped to w_max).
-        v_max: m/s cap on the driving speed; None drives at the robot's v_max.
-        w_max: rad/s cap on the turn rate; None uses the robot's w_max.
-        beams: LiDAR beams of the observation (the policy ignores the scan).
-        range_max: LiDAR range of the observation, m.
+
+    With the caps ``v_max``, ``w_max`` and the LiDAR ``beams``, ``range_max`` of :class:`ScanPolicyConfig` (the
+    policy ignores the scan).
     """
+
+    policy: ClassVar[str] = "straight"
 
     heading_tolerance: float = 0.1
     resume_turn: float = 0.6
     k_w: float = 2.0
-    v_max: float | None = None
-    w_max: float | None = None
-    beams: int = 360
-    range_max: float = 3.5
 
     def __post_init__(self) -> None:
-        check_positive(
-            "straight",
-            heading_tolerance=self.heading_tolerance,
-            resume_turn=self.resume_turn,
-            k_w=self.k_w,
-            v_max=self.v_max,
-            w_max=self.w_max,
-            range_max=self.range_max,
-        )
+        super().__post_init__()
+        check_positive("straight", heading_tolerance=self.heading_tolerance, resume_turn=self.resume_turn, k_w=self.k_w)
 
 
-class Straight:
+class Straight(ScanPolicy):
     """Turns in place towards the goal, then drives straight at full speed, steering onto the bearing.
 
     No obstacle avoidance: it collides with whatever lies on the straight line to the goal.
     """
 
+    config: StraightConfig
+
     def __init__(self, config: StraightConfig | None = None) -> None:
-        self.config = config or StraightConfig()
-        self.observation = scan_spec(self.config.beams, self.config.range_max)
-        self.reset(DEFAULT_EPISODE)
+        super().__init__(config or StraightConfig())
 
     def reset(self, episode: EpisodeInfo) -> None:
         """Starts an episode: reads the robot's limits and starts by turning."""
-        self._v_max, self._w_max = robot_limits(episode, self.config.v_max, self.config.w_max)
+        super().reset(episode)
         self._driving = False
 
     def act(self, observation: dict[str, Any]) -> tuple[float, float]:
@@ -123,44 +94,40 @@ class Straight:
 
 
 @dataclass(frozen=True)
-class RandomConfig:
+class RandomConfig(ScanPolicyConfig):
     """Parameters of ``random``.
 
     Attributes:
         seed: Seed of the generator used until the first ``reset`` (which reseeds from the episode's seed).
-        v_max: m/s cap on the sampled speed; None samples up to the robot's v_max.
-        w_max: rad/s cap on the sampled turn rate; None samples in the robot's [-w_max, w_max].
-        beams: LiDAR beams of the observation (the policy ignores it).
-        range_max: LiDAR range of the observation, m.
+
+    With the caps ``v_max``, ``w_max`` (speeds are sampled up to them, or up to the robot's) and the LiDAR ``beams``,
+    ``range_max`` of :class:`ScanPolicyConfig` (the policy ignores the scan).
     """
 
+    policy: ClassVar[str] = "random"
     seed: int = 0
-    v_max: float | None = None
-    w_max: float | None = None
-    beams: int = 360
-    range_max: float = 3.5
 
     def __post_init__(self) -> None:
         if isinstance(self.seed, bool) or not isinstance(self.seed, int | np.integer):
             raise PolicyError(f"random: parameter seed={self.seed!r} must be an integer")
-        check_positive("random", v_max=self.v_max, w_max=self.w_max, range_max=self.range_max)
+        super().__post_init__()
 
 
-class Random:
+class Random(ScanPolicy):
     """Uniform (v, w) in [0, v_max] x [-w_max, w_max] from ``numpy.random.default_rng``.
 
     ``reset(episode)`` reseeds from ``episode.seed``, so an episode's actions depend only on its seed.
     """
 
+    config: RandomConfig
+
     def __init__(self, config: RandomConfig | None = None) -> None:
-        self.config = config or RandomConfig()
-        self.observation = scan_spec(self.config.beams, self.config.range_max)
-        self._v_max, self._w_max = robot_limits(DEFAULT_EPISODE, self.config.v_max, self.config.w_max)
-        self._rng = np.random.default_rng(self.config.seed)
+        super().__init__(config or RandomConfig())
+        self._rng = np.random.default_rng(self.config.seed)  # until the first reset
 
     def reset(self, episode: EpisodeInfo) -> None:
         """Starts an episode: reads the robot's limits and reseeds from ``episode.seed``."""
-        self._v_max, self._w_max = robot_limits(episode, self.config.v_max, self.config.w_max)
+        super().reset(episode)
         self._rng = np.random.default_rng(episode.seed)
 
     def act(self, observation: Any) -> tuple[float, float]:

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 import shapely
 
+from metrics.frozen_config import bounded, check_bounds, check_in_range
 from scenegen.errors import ConfigError
 from scenegen.navigability import ROBOT_RADIUS
 from scenegen.scene import Obstacle
@@ -15,9 +15,14 @@ from scenegen.scene import Obstacle
 __all__ = ["FamilyConfig", "Layout", "boundary_walls", "check_interval", "check_range"]
 
 
+MAX_SIDE_M = 200.0
+"""Largest scene side, m: 200 m at 0.05 m/px is a 4000 x 4000 grid; beyond, a typo (width_m=1e12) would allocate
+petabytes."""
+
+
 @dataclass(frozen=True)
 class FamilyConfig:
-    """Fields every family accepts.
+    """Fields every family accepts (ranges declared with :func:`~metrics.frozen_config.bounded`).
 
     Attributes:
         width_m: Scene extent along x, m.
@@ -30,28 +35,22 @@ class FamilyConfig:
         max_tries: Rejection-sampling budget: scenes drawn before :class:`SceneGenerationError`.
     """
 
-    width_m: float = 10.0
-    height_m: float = 10.0
+    width_m: float = bounded(10.0, 1.0, MAX_SIDE_M)
+    height_m: float = bounded(10.0, 1.0, MAX_SIDE_M)
     walls: bool = True
-    wall_thickness: float = 0.1
-    height: float = 0.5
-    robot_radius: float = ROBOT_RADIUS
-    min_free_share: float = 0.9
-    max_tries: int = 100
+    wall_thickness: float = bounded(0.1, 0.01, 1.0)
+    height: float = bounded(0.5, 0.05)
+    robot_radius: float = bounded(ROBOT_RADIUS, 0.01, 1.0)
+    min_free_share: float = bounded(0.9, 0.01, 1.0)
+    max_tries: int = bounded(100, 1)
 
     def __post_init__(self) -> None:
-        # 200 m at 0.05 m/px is a 4000 x 4000 grid; beyond, a typo (width_m=1e12) would allocate petabytes
-        check_range(self, "width_m", low=1.0, high=MAX_SIDE_M)
-        check_range(self, "height_m", low=1.0, high=MAX_SIDE_M)
-        check_range(self, "wall_thickness", low=0.01, high=1.0)
-        check_range(self, "height", low=0.05)
-        check_range(self, "robot_radius", low=0.01, high=1.0)
-        check_range(self, "min_free_share", low=0.01, high=1.0)
-        check_range(self, "max_tries", low=1)
+        check_bounds(self, ConfigError)
         self.validate()
 
     def validate(self) -> None:
-        """Family-specific range checks; raise :class:`ConfigError` naming the field."""
+        """Family-specific checks that depend on other fields (fixed ranges are :func:`bounded` fields, checked
+        by :func:`metrics.frozen_config.check_bounds` before this); raise :class:`ConfigError` naming the field."""
 
     @property
     def inner(self) -> tuple[float, float, float, float]:
@@ -65,16 +64,10 @@ class FamilyConfig:
         return 2 * self.robot_radius + 0.1
 
 
-MAX_SIDE_M = 200.0
-"""Largest scene side, m."""
-
-
 def check_range(cfg: object, name: str, low: float | None = None, high: float | None = None) -> None:
-    """Raises ConfigError unless ``low <= cfg.name <= high``."""
-    value = getattr(cfg, name)
-    if not math.isfinite(value) or (low is not None and value < low) or (high is not None and value > high):
-        bounds = f"[{low if low is not None else '-inf'}, {high if high is not None else 'inf'}]"
-        raise ConfigError(f"{type(cfg).__name__}.{name} = {value!r} is out of range; use a value in {bounds}")
+    """Raises ConfigError unless ``low <= cfg.name <= high``: for bounds that depend on other fields (fixed ones
+    are :func:`~metrics.frozen_config.bounded` fields)."""
+    check_in_range(f"{type(cfg).__name__}.{name}", getattr(cfg, name), low, high, ConfigError)
 
 
 def check_interval(cfg: object, name: str, low: float, high: float | None = None) -> None:

@@ -12,7 +12,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from scenegen.families.base import FamilyConfig, Layout, check_range
+from metrics.frozen_config import bounded
+from scenegen.families.base import FamilyConfig, Layout
 from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
 
@@ -26,17 +27,11 @@ class CellularConfig(FamilyConfig):
     border: Width of the band inside the walls kept free, m.
     """
 
-    cell_size: float = 0.25
-    fill: float = 0.3
-    smoothing: int = 4
-    border: float = 0.4
-    min_free_share: float = 0.85
-
-    def validate(self) -> None:
-        check_range(self, "cell_size", low=0.05, high=2.0)
-        check_range(self, "fill", low=0.0, high=0.6)
-        check_range(self, "smoothing", low=0, high=20)
-        check_range(self, "border", low=0.0, high=2.0)
+    cell_size: float = bounded(0.25, 0.05, 2.0)
+    fill: float = bounded(0.3, 0.0, 0.6)
+    smoothing: int = bounded(4, 0, 20)
+    border: float = bounded(0.4, 0.0, 2.0)
+    min_free_share: float = bounded(0.85, 0.01, 1.0)  # a re-declared field keeps its bounds only when restated
 
 
 def automaton(shape: tuple[int, int], fill: float, passes: int, rng: np.random.Generator) -> np.ndarray:

@@ -7,7 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
+from metrics.frozen_config import bounded
+from scenegen.families.base import FamilyConfig, Layout, check_range
 from scenegen.families.registry import DrawRejected, register_family
 from scenegen.scene import Obstacle
 
@@ -25,19 +26,14 @@ class ClutterConfig(FamilyConfig):
     min_gap: Minimum distance between obstacles and to the walls, m (>= robot diameter + 0.1 m).
     """
 
-    density: float = 0.1
-    box_size: tuple[float, float] = (0.3, 1.0)
-    cylinder_radius: tuple[float, float] = (0.15, 0.4)
-    cylinder_share: float = 0.4
-    rotated_share: float = 0.3
+    density: float = bounded(0.1, 0.0, 0.3)
+    box_size: tuple[float, float] = bounded((0.3, 1.0), 0.05, 3.0, interval=True)
+    cylinder_radius: tuple[float, float] = bounded((0.15, 0.4), 0.02, 1.5, interval=True)
+    cylinder_share: float = bounded(0.4, 0.0, 1.0)
+    rotated_share: float = bounded(0.3, 0.0, 1.0)
     min_gap: float = 0.5
 
     def validate(self) -> None:
-        check_range(self, "density", low=0.0, high=0.3)
-        check_interval(self, "box_size", low=0.05, high=3.0)
-        check_interval(self, "cylinder_radius", low=0.02, high=1.5)
-        check_range(self, "cylinder_share", low=0.0, high=1.0)
-        check_range(self, "rotated_share", low=0.0, high=1.0)
         check_range(self, "min_gap", low=self.min_passage)
 
 

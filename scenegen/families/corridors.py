@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from metrics.frozen_config import bounded
 from scenegen.errors import ConfigError
 from scenegen.families.base import FamilyConfig, Layout, check_range
 from scenegen.families.registry import register_family
@@ -27,17 +28,13 @@ class CorridorsConfig(FamilyConfig):
     """
 
     width: float = 0.6
-    width_jitter: float = 0.2
-    blocks_x: int = 3
-    blocks_y: int = 3
-    drop_share: float = 0.1
+    width_jitter: float = bounded(0.2, 0.0, 2.0)
+    blocks_x: int = bounded(3, 1, 8)
+    blocks_y: int = bounded(3, 1, 8)
+    drop_share: float = bounded(0.1, 0.0, 0.9)
 
     def validate(self) -> None:
         check_range(self, "width", low=self.min_passage, high=3.0)
-        check_range(self, "width_jitter", low=0.0, high=2.0)
-        check_range(self, "blocks_x", low=1, high=8)
-        check_range(self, "blocks_y", low=1, high=8)
-        check_range(self, "drop_share", low=0.0, high=0.9)
         xmin, ymin, xmax, ymax = self.inner
         for n, span, name in ((self.blocks_x, xmax - xmin, "blocks_x"), (self.blocks_y, ymax - ymin, "blocks_y")):
             if span - (n + 1) * (self.width + self.width_jitter) < 0.3 * n:

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from metrics.frozen_config import bounded
 from scenegen.families.base import FamilyConfig, Layout, check_range
 from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
@@ -19,7 +20,7 @@ class MazeConfig(FamilyConfig):
     """
 
     cells: int = 6
-    loop_share: float = 0.1
+    loop_share: float = bounded(0.1, 0.0, 1.0)
 
     def validate(self) -> None:
         check_range(
@@ -30,7 +31,6 @@ class MazeConfig(FamilyConfig):
                 (min(self.width_m, self.height_m) - self.wall_thickness) / (self.min_passage + self.wall_thickness)
             ),
         )
-        check_range(self, "loop_share", low=0.0, high=1.0)
 
 
 def carve(n: int, rng: np.random.Generator, loop_share: float) -> tuple[np.ndarray, np.ndarray]:

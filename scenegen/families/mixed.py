@@ -8,7 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
+from metrics.frozen_config import bounded
+from scenegen.families.base import FamilyConfig, Layout, check_range
 from scenegen.families.clutter import ClutterConfig, random_obstacle
 from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
@@ -28,18 +29,14 @@ class MixedConfig(FamilyConfig):
 
     divider: bool = True
     door_width: float = 1.0
-    n_clutter: int = 8
-    n_posts: int = 8
-    n_polygons: int = 3
-    polygon_radius: tuple[float, float] = (0.3, 0.7)
+    n_clutter: int = bounded(8, 0, 60)
+    n_posts: int = bounded(8, 0, 200)
+    n_polygons: int = bounded(3, 0, 30)
+    polygon_radius: tuple[float, float] = bounded((0.3, 0.7), 0.05, 2.0, interval=True)
     min_gap: float = 0.5
 
     def validate(self) -> None:
         check_range(self, "door_width", low=self.min_passage, high=3.0)
-        check_range(self, "n_clutter", low=0, high=60)
-        check_range(self, "n_posts", low=0, high=200)
-        check_range(self, "n_polygons", low=0, high=30)
-        check_interval(self, "polygon_radius", low=0.05, high=2.0)
         check_range(self, "min_gap", low=self.min_passage)
 
 

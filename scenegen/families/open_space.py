@@ -7,7 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
+from metrics.frozen_config import bounded
+from scenegen.families.base import FamilyConfig, Layout, check_range
 from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
 
@@ -20,13 +21,11 @@ class OpenConfig(FamilyConfig):
     min_gap: Minimum distance between obstacles and to the walls, m.
     """
 
-    n_obstacles: int = 3
-    box_size: tuple[float, float] = (0.3, 1.0)
+    n_obstacles: int = bounded(3, 0, 50)
+    box_size: tuple[float, float] = bounded((0.3, 1.0), 0.05, 3.0, interval=True)
     min_gap: float = 1.0
 
     def validate(self) -> None:
-        check_range(self, "n_obstacles", low=0, high=50)
-        check_interval(self, "box_size", low=0.05, high=3.0)
         check_range(self, "min_gap", low=self.min_passage)
 
 

@@ -7,8 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from metrics.frozen_config import bounded
 from scenegen.errors import ConfigError
-from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
+from scenegen.families.base import FamilyConfig, Layout, check_range
 from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
 
@@ -25,21 +26,16 @@ class RoomsConfig(FamilyConfig):
     min_gap: Distance of furniture to walls and other furniture, m.
     """
 
-    rows: int = 2
-    cols: int = 2
+    rows: int = bounded(2, 1, 6)
+    cols: int = bounded(2, 1, 6)
     door_width: float = 0.9
-    jitter: float = 0.15
-    n_furniture: int = 4
-    furniture_size: tuple[float, float] = (0.3, 0.9)
+    jitter: float = bounded(0.15, 0.0, 0.3)
+    n_furniture: int = bounded(4, 0, 40)
+    furniture_size: tuple[float, float] = bounded((0.3, 0.9), 0.05, 3.0, interval=True)
     min_gap: float = 0.5
 
     def validate(self) -> None:
-        check_range(self, "rows", low=1, high=6)
-        check_range(self, "cols", low=1, high=6)
         check_range(self, "door_width", low=self.min_passage, high=3.0)
-        check_range(self, "jitter", low=0.0, high=0.3)
-        check_range(self, "n_furniture", low=0, high=40)
-        check_interval(self, "furniture_size", low=0.05, high=3.0)
         check_range(self, "min_gap", low=self.min_passage)
         xmin, _, xmax, _ = self.inner
         if (xmax - xmin) / max(self.rows, self.cols) < self.door_width + 2 * self.wall_thickness + 0.4:

@@ -10,7 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scenegen.families.base import FamilyConfig, Layout, check_interval, check_range
+from metrics.frozen_config import bounded
+from scenegen.families.base import FamilyConfig, Layout, check_range
 from scenegen.families.registry import register_family
 from scenegen.scene import Obstacle
 
@@ -25,17 +26,13 @@ class SmallObstaclesConfig(FamilyConfig):
     min_gap: Minimum distance between obstacles and to the walls, m.
     """
 
-    n_posts: int = 40
-    post_width: tuple[float, float] = (0.05, 0.15)
-    n_boxes: int = 2
-    box_size: tuple[float, float] = (0.4, 1.0)
+    n_posts: int = bounded(40, 0, 300)
+    post_width: tuple[float, float] = bounded((0.05, 0.15), 0.02, 0.3, interval=True)
+    n_boxes: int = bounded(2, 0, 30)
+    box_size: tuple[float, float] = bounded((0.4, 1.0), 0.05, 3.0, interval=True)
     min_gap: float = 0.45
 
     def validate(self) -> None:
-        check_range(self, "n_posts", low=0, high=300)
-        check_interval(self, "post_width", low=0.02, high=0.3)
-        check_range(self, "n_boxes", low=0, high=30)
-        check_interval(self, "box_size", low=0.05, high=3.0)
         check_range(self, "min_gap", low=self.min_passage)
 
 
