@@ -128,8 +128,8 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
         )
     print("[demo] fitting success rate against similarity and complexity, ranking scenes, writing the report")
     report_html = fit_runs(list(runs.values()), out=out / "report")
-    from leaderboard.cli import submit
     from leaderboard.sandbox import isolation
+    from leaderboard.service import submit
     from leaderboard.storage import default_db_path
 
     # The shipped agent is scenebench's own code, so the demo marks it trusted: it runs in the sandbox where one

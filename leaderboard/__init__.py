@@ -10,6 +10,7 @@ _API = {
     **dict.fromkeys(("PROTOCOLS", "Protocol", "get_protocol"), "leaderboard.protocol"),
     **dict.fromkeys(("SubmissionManifest", "pack_folder", "read_submission"), "leaderboard.submission"),
     "evaluate_submission": "leaderboard.scoring",
+    "submit": "leaderboard.service",
 }
 __all__ = sorted(_API)
 __getattr__, __dir__ = lazy_exports(__name__, _API)

@@ -1,4 +1,5 @@
-"""``scenebench leaderboard ...``: submit, list, show, export, token add, serve (thin layers over the package).
+"""``scenebench leaderboard ...``: submit, list, show, export, token add, serve (thin layers over the package;
+``submit`` is :func:`leaderboard.service.submit`).
 
 Every subcommand takes ``--db PATH`` (default :func:`leaderboard.storage.default_db_path`). A refused
 submission raises :class:`~leaderboard.errors.SubmissionError`, which the entry point prints as one line on
@@ -10,49 +11,17 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 from leaderboard.errors import LeaderboardError
 from leaderboard.protocol import PROTOCOLS, SECRET_FILE_ENV, load_secret
-from leaderboard.sandbox import isolation
+from leaderboard.service import submit
 from leaderboard.storage import Store, default_db_path, to_json
-from leaderboard.submission import read_submission
-from leaderboard.worker import evaluate_in_process
 
-__all__ = ["register", "submit"]
+__all__ = ["register"]
 
 TRUSTED_HELP = ("evaluate even where no sandbox isolates the policy (bubblewrap missing and not root): only for code "
                 "you trust; the record and the page say so")  # fmt: skip
-
-
-def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: bool = True,
-           trusted_code: bool = False) -> dict:  # fmt: skip
-    """Validates and stores a submission; with ``evaluate``, evaluates it now. Returns the stored submission.
-
-    Args:
-        db: The database.
-        path: Submission folder or ``.tar.gz``.
-        protocol: Protocol to evaluate it under.
-        evaluate: Evaluate now (else only queue it).
-        trusted_code: Evaluate even where no sandbox isolates the policy (code you trust; the record says so).
-
-    Raises:
-        SubmissionError: the submission is refused (the reason is in the message).
-        SandboxUnavailable: ``evaluate`` where no sandbox isolates, without ``trusted_code`` (nothing is stored).
-    """
-    from leaderboard.protocol import get_protocol
-
-    protocol = get_protocol(protocol).name  # the registered id, whatever spelling was given
-    if evaluate:
-        isolation(trusted_code)
-    store = Store(db)
-    with tempfile.TemporaryDirectory(prefix="scenebench-submit-") as scratch:
-        data, manifest = read_submission(path, Path(scratch))
-    sid = store.add_submission(manifest, data, protocol)
-    if evaluate and store.claim(sid):
-        evaluate_in_process(store, sid, load_secret(), trusted_code=trusted_code)
-    return store.submission(sid)
 
 
 def _store(args: argparse.Namespace) -> Store:

@@ -213,8 +213,8 @@ def test_a_small_message_of_shared_references_cannot_describe_gigabytes() -> Non
 
 
 def test_a_killed_evaluator_leaves_no_submission_code_behind(public_tmp: Path) -> None:
-    from leaderboard.cli import submit
     from leaderboard.scoring import work_prefix
+    from leaderboard.service import submit
     from leaderboard.worker import Evaluator
 
     slow = GOOD_AGENT.replace("    def act(self, obs):\n", "    def act(self, obs):\n        import time\n"

@@ -16,9 +16,9 @@ from benchmark.lidar import LidarConfig
 from benchmark.policies.base import ObservationSpec
 from benchmark.policies.process import PolicyFailure
 from leaderboard import protocol as protocol_module
-from leaderboard.cli import submit
 from leaderboard.sandbox import MAX_OBSERVATION_VALUES, SandboxedPolicy, SandboxLimits, _clean_spec
 from leaderboard.scoring import evaluate_submission
+from leaderboard.service import submit
 from leaderboard.storage import Store
 from leaderboard.web import create_app
 from leaderboard.worker import Evaluator

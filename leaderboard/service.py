@@ -1,0 +1,42 @@
+"""The leaderboard's services, callable from Python as from the CLI: :func:`submit` (validate, store and
+optionally evaluate a submission). The CLI (:mod:`leaderboard.cli`) and the web page are thin layers over them."""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+from leaderboard.protocol import get_protocol, load_secret
+from leaderboard.sandbox import isolation
+from leaderboard.storage import Store
+from leaderboard.submission import read_submission
+from leaderboard.worker import evaluate_in_process
+
+__all__ = ["submit"]
+
+
+def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: bool = True,
+           trusted_code: bool = False) -> dict:  # fmt: skip
+    """Validates and stores a submission; with ``evaluate``, evaluates it now. Returns the stored submission.
+
+    Args:
+        db: The database.
+        path: Submission folder or ``.tar.gz``.
+        protocol: Protocol to evaluate it under.
+        evaluate: Evaluate now (else only queue it).
+        trusted_code: Evaluate even where no sandbox isolates the policy (code you trust; the record says so).
+
+    Raises:
+        SubmissionError: the submission is refused (the reason is in the message).
+        SandboxUnavailable: ``evaluate`` where no sandbox isolates, without ``trusted_code`` (nothing is stored).
+    """
+    protocol = get_protocol(protocol).name  # the registered id, whatever spelling was given
+    if evaluate:
+        isolation(trusted_code)
+    store = Store(db)
+    with tempfile.TemporaryDirectory(prefix="scenebench-submit-") as scratch:
+        data, manifest = read_submission(path, Path(scratch))
+    sid = store.add_submission(manifest, data, protocol)
+    if evaluate and store.claim(sid):
+        evaluate_in_process(store, sid, load_secret(), trusted_code=trusted_code)
+    return store.submission(sid)
