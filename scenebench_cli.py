@@ -11,7 +11,6 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from benchmark import analysis_cli
 from benchmark import cli as benchmark_cli
 from benchmark.agents import cli as agents_cli
 from leaderboard import cli as leaderboard_cli
@@ -42,9 +41,9 @@ def build_parser() -> argparse.ArgumentParser:
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
     similarity = scenegen_cli.register_similarity(sub)
-    analysis_cli.register_similarity_run(similarity)
-    analysis_cli.register_ss_train(similarity)
-    analysis_cli.register_fit(sub)
+    benchmark_cli.register_similarity_run(similarity)
+    benchmark_cli.register_ss_train(similarity)
+    benchmark_cli.register_fit(sub)
     scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)
     leaderboard_cli.register(sub)

@@ -65,6 +65,7 @@ from benchmark.observations.base import SensorFrame
 from benchmark.observations.local_map import LocalMap
 from benchmark.results import read_journal, to_frame
 from benchmark.runner import RunConfig, run
+from metrics.atomic_write import write_atomic
 from metrics.complexity import scene_barn_measures, scene_complexity
 from metrics.errors import ScenebenchError
 from metrics.report import build_tables, write_report
@@ -340,9 +341,7 @@ def _group_ss(run: Path, logged: pd.DataFrame, m: _Matching, policy: str, scene:
 
 def _store(path: Path, value: dict[str, Any]) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(value))
-    tmp.replace(path)  # atomic: a killed run leaves whole cache files or none
+    write_atomic(path, json.dumps(value))  # a killed run leaves whole cache files or none
 
 
 def _workers(workers: int | None) -> int:
@@ -506,9 +505,7 @@ def agent_ss_train(
     }  # fmt: skip
     # one line per list of numbers (the 360 angles), so the file stays readable
     text = re.sub(r"\[([^\[\]{}\"]*)\]", lambda g: f"[{' '.join(g.group(1).split())}]", json.dumps(record, indent=2))
-    tmp = agent / f"{SS_TRAIN_FILE}.tmp"
-    tmp.write_text(text + "\n")
-    tmp.replace(agent / SS_TRAIN_FILE)
+    write_atomic(agent / SS_TRAIN_FILE, text + "\n")
     return record
 
 

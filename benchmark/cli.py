@@ -1,4 +1,7 @@
-"""``scenebench run | summary``: thin command-line layers over :mod:`benchmark.runner` and :mod:`benchmark.results`."""
+"""The benchmark package's command line, thin layers over its public functions: ``scenebench run | summary``
+(:mod:`benchmark.runner`, :mod:`benchmark.results`), ``scenebench similarity run | ss-train`` and ``scenebench fit``
+(:mod:`benchmark.analysis`). Errors are ``ScenebenchError`` subclasses, which the entry point prints as one line with
+exit code 2. (The agents' ``scenebench train`` is :mod:`benchmark.agents.cli`, the CLI of that package.)"""
 
 from __future__ import annotations
 
@@ -8,11 +11,22 @@ from pathlib import Path
 
 import pandas as pd
 
+from benchmark.analysis import (
+    DEGENERATE_DEFAULT,
+    DEGENERATE_RULES,
+    SS_TRAIN_EPISODES,
+    SS_TRAIN_SEED,
+    AnalysisError,
+    agent_ss_train,
+    fit_runs,
+    similarity_for_run,
+)
 from benchmark.errors import BenchmarkError
 from benchmark.results import format_summary, read_journal, summarize, to_frame
 from benchmark.runner import RunConfig, run
+from metrics.similarity import CoarseSearch
 
-__all__ = ["register"]
+__all__ = ["register", "register_fit", "register_similarity_run", "register_ss_train"]
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -95,3 +109,109 @@ def register(sub: argparse._SubParsersAction) -> None:
     s.add_argument("run_dir")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=_cmd_summary)
+
+
+
+def _angles(step: int) -> tuple[int, ...]:
+    if step < 1 or 360 % step:
+        raise AnalysisError(f"--angle-step {step} must divide 360 (1, 2, 5, 10, ...)")
+    return tuple(range(step, 361, step))
+
+
+def _add_matching(p: argparse.ArgumentParser) -> None:
+    """The options that define how local maps are matched (shared by ``similarity run`` and ``ss-train``, whose
+    results must agree on them)."""
+    p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between local maps (default 0.25)")
+    p.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13 (default: 95th pct of visit counts)")
+    p.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
+    p.add_argument("--angle-step", type=int, default=1, help="rotation step of Eq. 14, degrees (default 1)")
+    p.add_argument("--coarse", action="store_true", help="approximate angle search (about 3.6x faster)")
+    p.add_argument("--max-maps", type=int, default=None, help="at most this many maps per (policy, scene)")
+    p.add_argument("--device", default="cpu", help="torch device of the matcher (cpu, cuda)")
+
+
+def _matching(args: argparse.Namespace) -> dict:
+    return {"spacing": args.spacing, "n_max": args.n_max, "style": args.style, "angles": _angles(args.angle_step),
+            "coarse": CoarseSearch() if args.coarse else None, "max_maps": args.max_maps, "device": args.device}
+
+
+def _cmd_similarity_run(args: argparse.Namespace) -> int:
+    table = similarity_for_run(args.run_dir, args.train_scene, args.agent, train_run=args.train_run,
+                               degenerate=args.degenerate, seed=args.seed, workers=args.workers,
+                               **_matching(args))  # fmt: skip
+    cols = ["policy", "scene", "ss_local", "ss_local_opencv", "constant_share", "ss_test", "ss_train", "ss_global",
+            "l1", "l2", "n_maps"]  # fmt: skip
+    print(table[cols].to_string(index=False, float_format=lambda v: f"{v:.4f}"))
+    print(f"\nwrote {Path(args.run_dir) / 'similarity.parquet'}")
+    return 0
+
+
+def register_similarity_run(similarity_subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``similarity run RUN_DIR --train-scene SUITE/SCENE [--agent DIR] [--spacing M]`` to the ``similarity``
+    subparsers (:func:`scenegen.cli.register_similarity` returns them); returns the new parser."""
+    p = similarity_subparsers.add_parser("run", help="SS_local, SS_global, l1, l2 per (policy, scene) of a run")
+    p.add_argument("run_dir", help="run folder (scenebench run --out), with MCAP logs")
+    p.add_argument("--train-scene", required=True, help="training scene SUITE/SCENE, e.g. paper12-v0/a")
+    p.add_argument("--agent", default=None,
+                   help="agent folder: visits.npy (Eq. 13 weights) and its ss_train.json; default unweighted")
+    p.add_argument("--train-run", default=None,
+                   help="run folder with the policies' episodes in the training scene (SS_train, Eq. 15)")
+    _add_matching(p)
+    p.add_argument("--degenerate", choices=DEGENERATE_RULES, default=DEGENERATE_DEFAULT,
+                   help="constant (e.g. empty) local maps: skip them (default) or score them 1 (OpenCV's rule)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the --max-maps draw")
+    p.add_argument("--workers", type=int, default=None,
+                   help="processes matching the (policy, scene) groups (default: the usable cores)")
+    p.set_defaults(func=_cmd_similarity_run)
+    return p
+
+
+def _cmd_ss_train(args: argparse.Namespace) -> int:
+    record = agent_ss_train(args.agent_dir, episodes=args.episodes, seed=args.seed, workers=args.workers,
+                            work_dir=args.work_dir, **_matching(args))  # fmt: skip
+    score = record["score"]
+    print(f"SS_train {score['skip']:.4f} (constant maps skipped), {score['opencv']:.4f} (OpenCV's rule) from "
+          f"{record['n_maps']} local maps ({record['n_constant']} constant) of {record['episodes']} episodes; "
+          f"validation SR {record['validation_sr']:.3f}")  # fmt: skip
+    print(f"wrote {Path(args.agent_dir) / 'ss_train.json'}")
+    return 0
+
+
+def register_ss_train(similarity_subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``similarity ss-train AGENT_DIR`` (the SS_train an agent folder ships) to the ``similarity`` subparsers."""
+    p = similarity_subparsers.add_parser(
+        "ss-train", help="compute the SS_train an agent ships (Eq. 15), from fresh episodes in its training scene"
+    )
+    p.add_argument("agent_dir", help="agent folder (scenebench train --out)")
+    p.add_argument("--episodes", type=int, default=SS_TRAIN_EPISODES,
+                   help=f"validation episodes in the training scene (default {SS_TRAIN_EPISODES})")
+    p.add_argument("--seed", type=int, default=SS_TRAIN_SEED,
+                   help=f"seed of those episodes, never the suite's (default {SS_TRAIN_SEED})")
+    _add_matching(p)
+    p.add_argument("--workers", type=int, default=1, help="runner workers (default 1)")
+    p.add_argument("--work-dir", default=None,
+                   help="folder for the validation run (resumable; default a temporary one, removed afterwards)")
+    p.set_defaults(func=_cmd_ss_train)
+    return p
+
+
+def _cmd_fit(args: argparse.Namespace) -> int:
+    page = fit_runs(args.run_dirs, args.similarity, args.out, seed=args.seed, n_boot=args.n_boot, bins=args.bins,
+                    degenerate=args.degenerate)  # fmt: skip
+    print(f"wrote {page}")
+    return 0
+
+
+def register_fit(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``fit RUN_DIR... [--similarity FILE] --out REPORT_DIR`` to the top-level subparsers; returns it."""
+    p = sub.add_parser("fit", help="fit SR against similarity and complexity; write tables, plots, report.html")
+    p.add_argument("run_dirs", nargs="+", help="run folders (episodes pooled)")
+    p.add_argument("--similarity", default=None, help="similarity table (Parquet/CSV); default each run's own")
+    p.add_argument("--out", required=True, help="report folder")
+    p.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
+    p.add_argument("--n-boot", type=int, default=1000, help="bootstrap resamples (default 1000)")
+    p.add_argument("--bins", type=int, default=9, help="bins of the binned view (default 9, as the paper)")
+    p.add_argument("--degenerate", choices=DEGENERATE_RULES, default=DEGENERATE_DEFAULT,
+                   help="which SS_local to fit: constant local maps skipped (default) or OpenCV's rule")
+    p.set_defaults(func=_cmd_fit)
+    return p

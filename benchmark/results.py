@@ -20,6 +20,7 @@ from typing import Any
 
 import pandas as pd
 
+from metrics.atomic_write import write_atomic
 from metrics.stats import wilson_interval
 
 __all__ = ["COLUMNS", "append_row", "read_journal", "summarize", "write_tables"]
@@ -91,26 +92,11 @@ def to_frame(rows: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
     return frame.sort_values(["scene", "episode"], kind="stable").reset_index(drop=True)
 
 
-def _atomic(path: Path, write) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    except OSError as err:
-        try:  # the old file stays whole; no half-written temporary is left next to it
-            tmp.unlink(missing_ok=True)
-        except OSError:
-            pass
-        if err.filename is None:  # pyarrow names the file in its message only
-            err.filename = str(tmp)
-        raise
-
-
 def write_tables(run_dir: Path) -> pd.DataFrame:
     """Rewrites ``episodes.parquet`` and ``episodes.csv`` from the journal; returns the table."""
     frame = to_frame(read_journal(run_dir))
-    _atomic(run_dir / "episodes.parquet", lambda p: frame.to_parquet(p, index=False))
-    _atomic(run_dir / "episodes.csv", lambda p: frame.to_csv(p, index=False))
+    write_atomic(run_dir / "episodes.parquet", lambda p: frame.to_parquet(p, index=False))
+    write_atomic(run_dir / "episodes.csv", lambda p: frame.to_csv(p, index=False))
     return frame
 
 

@@ -42,6 +42,7 @@ from benchmark.worker import (
     run_lane,
     worker_init,
 )
+from metrics.atomic_write import write_atomic
 from scenegen.suites import load_suite
 
 __all__ = ["CLEARANCE_CAP_M", "EpisodeTask", "RunConfig", "RunError", "run", "run_episode"]
@@ -162,10 +163,7 @@ def _write_manifest(cfg: RunConfig, suite: Any, tasks: list[EpisodeTask], status
         "python": platform.python_version(),
         "platform": platform.platform(),
     }
-    path = cfg.out / "manifest.json"
-    tmp = path.with_name(".manifest.json.tmp")
-    tmp.write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str) + "\n")
-    os.replace(tmp, path)
+    write_atomic(cfg.out / "manifest.json", json.dumps(manifest, indent=1, sort_keys=True, default=str) + "\n")
 
 
 def _check_resume(cfg: RunConfig, suite: Any) -> None:

@@ -59,6 +59,7 @@ import cv2
 import numpy as np
 import yaml
 
+from metrics.atomic_write import write_atomic
 from scenegen.errors import MapFormatError
 from scenegen.occupancy import (
     DEFAULT_RESOLUTION,
@@ -499,13 +500,7 @@ def _yaml_float(value: float) -> str:
 
 
 def _write_atomic(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
-        tmp.write_bytes(data)
-        os.replace(tmp, path)
+        write_atomic(path, data)
     except OSError as exc:
-        try:
-            tmp.unlink(missing_ok=True)
-        except OSError:
-            pass
         raise MapFormatError(f"cannot write {path} ({exc.strerror or exc}); choose a writable output folder") from exc

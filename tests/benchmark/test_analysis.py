@@ -20,7 +20,7 @@ from benchmark.analysis import (
     sample_steps,
     similarity_for_run,
 )
-from benchmark.analysis_cli import register_fit, register_similarity_run
+from benchmark.cli import register_fit, register_similarity_run
 from benchmark.env import NavEnv
 from benchmark.log import read_episode
 from benchmark.observations.base import SensorFrame
