@@ -12,7 +12,7 @@ from scenegen.errors import ConfigError
 from scenegen.navigability import ROBOT_RADIUS
 from scenegen.scene import Obstacle
 
-__all__ = ["FamilyConfig", "Layout", "boundary_walls", "check_interval", "check_range"]
+__all__ = ["FamilyConfig", "Layout", "boundary_walls", "check_range"]
 
 
 MAX_SIDE_M = 200.0
@@ -68,15 +68,6 @@ def check_range(cfg: object, name: str, low: float | None = None, high: float | 
     """Raises ConfigError unless ``low <= cfg.name <= high``: for bounds that depend on other fields (fixed ones
     are :func:`~metrics.frozen_config.bounded` fields)."""
     check_in_range(f"{type(cfg).__name__}.{name}", getattr(cfg, name), low, high, ConfigError)
-
-
-def check_interval(cfg: object, name: str, low: float, high: float | None = None) -> None:
-    """Raises ConfigError unless ``cfg.name`` is a (lo, hi) pair with ``low <= lo <= hi (<= high)``."""
-    lo, hi = getattr(cfg, name)
-    if not (low <= lo <= hi) or (high is not None and hi > high):
-        raise ConfigError(
-            f"{type(cfg).__name__}.{name} = {(lo, hi)!r} is not an interval lo <= hi within [{low}, {high or 'inf'}]"
-        )
 
 
 def boundary_walls(cfg: FamilyConfig) -> list[Obstacle]:
