@@ -14,8 +14,10 @@ goal) are logged at time 0. Topics (schema, when) and frames:
 * ``/goal`` (``foxglove.PoseInFrame``, once at t = 0): the goal (x, y, 0) in ``world``.
 * ``/tf`` (``foxglove.FrameTransform``, every step): ``world`` -> ``base_link``, translation (x, y, 0), yaw about z.
 * ``/robot/pose`` (``foxglove.PoseInFrame``, every step): the same pose, in ``world``.
-* ``/scan`` (``foxglove.LaserScan``, every step): ranges (m) in frame ``base_link``; ``start_angle`` and
-  ``end_angle`` are the first and last beam angles (rad, counter-clockwise from the robot's forward axis).
+* ``/scan`` (``foxglove.LaserScan``, every step): ranges (m) in frame ``base_link``, +inf for a beam without
+  return (a range at ``range_max``); ``start_angle`` is the first beam angle and ``end_angle`` the last one
+  unwrapped (rad, counter-clockwise from the robot's forward axis), so Foxglove, which spaces beams evenly between
+  the two, draws a 360-degree scan whose angles wrap at pi over the full circle.
 * ``/local_map`` (``foxglove.Grid``, on the steps given a map): the local map in frame ``base_link``
   (DESIGN.md section 3), one field per layer (``obstacle``, ``position``, ``goal`` for the 3-layer map,
   ``layer<k>`` otherwise), layers interleaved per cell.
@@ -36,7 +38,8 @@ Choices worth knowing:
 * Foxglove draws a LaserScan's beams evenly spaced from ``start_angle`` to ``end_angle``. For evenly spaced beams
   (every sensor of DESIGN.md section 3) that is exact; for any other layout the display is approximate, while
   :func:`~benchmark.log.reader.read_episode` always returns the exact angles from the metadata record.
-* LaserScan ranges are protobuf ``double``: float32 ranges widen exactly, so they read back bit for bit.
+* LaserScan ranges are protobuf ``double``: float32 ranges widen exactly, so they read back bit for bit (a beam
+  without return reads back as ``range_max``, the value the env gave it).
 * The local map is lossless. Grid rows run along +y of ``base_link``, so image row 0 (the agent's left, DESIGN.md
   section 3) is the grid's last row; the grid origin sits at (-W R / 2, -H R / 2) so every cell lies under the
   pixel it came from. Binary float maps (every value exactly 0.0 or 1.0, the paper's case) are stored as UINT8

@@ -160,6 +160,10 @@ class EpisodeLogger:
                     f"metadata {key!r}: {value!r} must map str to str; pass str(value) (MCAP metadata is text)"
                 )
         self._n_beams = angles.size
+        # A beam at range_max has no return; it is logged as +inf (what Foxglove and ROS take for "no return":
+        # a finite range_max draws a false ring). Compared in the ranges' own precision: float32 ranges hold
+        # float32(range_max). Indexed by "ranges are float32".
+        self._no_return = (float(range_max), float(np.float32(range_max)))
         self._resolution = float(local_map_resolution)
         self._map_layout: tuple[tuple[int, ...], np.dtype] | None = None
         self._closed = False
@@ -221,8 +225,10 @@ class EpisodeLogger:
         head = LaserScan(
             frame_id=BASE_FRAME,
             pose=pose_message(0.0, 0.0, 0.0),
+            # Foxglove spaces the beams evenly from start_angle to end_angle: the last angle unwrapped, so a 360-degree
+            # scan whose angles wrap at pi (0 .. 180, -179 .. -1 degrees) spans 0 .. 359 degrees, not one degree.
             start_angle=float(angles[0]),
-            end_angle=float(angles[-1]),
+            end_angle=float(np.unwrap(angles)[-1]),
         )
         # Per step: the timestamp field (1) before this head, the ranges (field 6, packed doubles) after it.
         self._scan_head = head.SerializeToString() + tag(LaserScan.RANGES_FIELD_NUMBER) + varint(8 * self._n_beams)
@@ -242,7 +248,8 @@ class EpisodeLogger:
         Args:
             t: Simulated time, s (>= 0); messages get ``log_time = publish_time = round(t * 1e9)`` ns.
             pose: Robot (x, y, yaw) in the world frame, m and rad.
-            ranges: (N,) ranges in m, N = len(lidar_angles); float32 reads back bit for bit.
+            ranges: (N,) ranges in m, N = len(lidar_angles); float32 reads back bit for bit. A range at or beyond
+                ``range_max`` (no return) is logged as +inf and reads back as ``range_max``.
             command: (v, w) applied at this step, m/s and rad/s.
             local_map: (C, H, W) or (H, W) local map in the agent frame (DESIGN.md section 3), uint8, bool,
                 float32 or float64; stored losslessly. Optional per step (e.g. every k-th step only).
@@ -270,12 +277,14 @@ class EpisodeLogger:
             cmd = f'{{"v": {v!r}, "w": {w!r}}}'.encode()
         else:
             cmd = json.dumps({"v": v, "w": w}).encode()
+        scan = ranges.astype("<f8")
+        scan[scan >= self._no_return[ranges.dtype == np.float32]] = np.inf
         tf_channel, pose_channel, scan_channel, cmd_channel = self._step_channels
         messages = [
             (tf_channel, b"".join((stamp, self._tf_frames, encode_tf_pose(x, y, qz, qw)))),
             (pose_channel, b"".join((stamp, self._pose_frame, encode_pose_in_frame_pose(x, y, qz, qw)))),
             # float32 ranges widen exactly to the schema's doubles; the array's buffer joins without a bytes copy.
-            (scan_channel, b"".join((stamp, self._scan_head, ranges.astype("<f8")))),
+            (scan_channel, b"".join((stamp, self._scan_head, scan))),
             (cmd_channel, cmd),
         ]
         if grid is not None:

@@ -230,7 +230,7 @@ def _assemble(collector: _Collector, log_meta: dict[str, str], n: int, damage: s
     fields = {
         "times": np.array(collector.times[:n], dtype=np.float64) / 1e9,
         "poses": np.array(collector.poses[:n], dtype=np.float64).reshape(n, 3),
-        "scans": np.stack(collector.scans[:n]) if n else np.zeros((0, angles.size), dtype=np.float32),
+        "scans": _scans(collector.scans[:n], angles.size, float(log_meta["range_max"])),
         "angles": angles,
         "commands": np.array(collector.commands[:n], dtype=np.float64).reshape(n, 2),
         "goal": np.array(goal, dtype=np.float64),
@@ -250,3 +250,12 @@ def _assemble(collector: _Collector, log_meta: dict[str, str], n: int, damage: s
         complete=damage is None,
         damage=damage,
     )
+
+
+def _scans(scans: list[np.ndarray], beams: int, range_max: float) -> np.ndarray:
+    """(T, N) float32 ranges; the +inf of a beam without return reads back as ``range_max``, as the env gave it."""
+    if not scans:
+        return np.zeros((0, beams), dtype=np.float32)
+    out = np.stack(scans)
+    out[np.isposinf(out)] = np.float32(range_max)
+    return out

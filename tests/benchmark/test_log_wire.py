@@ -91,6 +91,7 @@ def test_every_logged_message_is_the_stock_encoder_s_bytes(tmp_path: Path, local
     rng = np.random.default_rng(5)
     scans = rng.uniform(0.1, 3.5, (len(POSES), ANGLES.size)).astype(np.float32)
     scans[1, :10] = 0.0  # zeros inside a packed field are still written
+    scans[2, 20:25] = 3.5  # no return: logged as +inf
     commands = [(0.25, -1.0), (0.0, 0.0), (0.1, 0.5), (-0.0, 1e-300), (0.3, 0.0), (0.2, -0.7)]
     scene = Scene(id="w", obstacles=(Obstacle.box((5.0, 5.0), (2.0, 0.4), yaw=0.6),))
     path = tmp_path / "episode.mcap"
@@ -121,7 +122,8 @@ def test_every_logged_message_is_the_stock_encoder_s_bytes(tmp_path: Path, local
             LaserScan(
                 timestamp=_stamp(ns), frame_id="base_link",
                 pose=Pose(position=Vector3(), orientation=Quaternion(w=1.0)),
-                start_angle=ANGLES[0], end_angle=ANGLES[-1], ranges=scan.astype(np.float64).tolist(),
+                start_angle=ANGLES[0], end_angle=np.unwrap(ANGLES)[-1],
+                ranges=np.where(scan >= np.float32(3.5), np.inf, scan.astype(np.float64)).tolist(),
             ).SerializeToString()
             for ns, scan in zip(times, scans, strict=True)
         ],
@@ -138,3 +140,30 @@ def test_every_logged_message_is_the_stock_encoder_s_bytes(tmp_path: Path, local
         got = [data for _, data in logged[topic]]
         for k, (mine, stock) in enumerate(zip(got, messages, strict=True)):
             assert mine == stock, f"{topic} message {k}: hand-encoded bytes differ from the stock encoder's"
+
+
+def test_a_wrapped_360_degree_scan_spans_the_circle_and_no_return_is_inf(tmp_path: Path) -> None:
+    """Foxglove draws beam i at start_angle + i (end_angle - start_angle) / (N - 1): with the env's 360 beams
+    (0 .. 180 degrees, then -179 .. -1) that must be the full circle, and a beam at range_max must be +inf (no
+    return) in the message, while read_episode still returns range_max."""
+    from mcap_protobuf.decoder import DecoderFactory
+
+    from benchmark.lidar import LidarConfig
+    from benchmark.log import read_episode
+
+    angles = LidarConfig().angles().astype(np.float64)  # the default sensor: 360 beams, wrapped at pi
+    assert angles[0] == 0.0 and angles[-1] < 0  # wrapped, as the env gives them
+    ranges = np.full(angles.size, 3.5, dtype=np.float32)  # range_max everywhere ...
+    ranges[:90] = 1.25  # ... but the first quarter
+    scene = Scene(id="w", obstacles=(Obstacle.box((5.0, 5.0), (2.0, 0.4)),))
+    path = tmp_path / "scan.mcap"
+    with EpisodeLogger(path, scene=scene, metadata={}, lidar_angles=angles, range_max=3.5, goal=GOAL) as log:
+        log.log_step(0.0, (1.0, 1.0, 0.5), ranges, (0.1, 0.0))
+
+    with open(path, "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        (_, _, _, scan), = list(reader.iter_decoded_messages(topics=["/scan"]))
+    drawn = scan.start_angle + np.arange(angles.size) * (scan.end_angle - scan.start_angle) / (angles.size - 1)
+    np.testing.assert_allclose(np.angle(np.exp(1j * drawn)), np.angle(np.exp(1j * angles)), atol=1e-9)
+    assert np.isposinf(scan.ranges[90:]).all() and np.all(np.array(scan.ranges[:90]) == 1.25)
+    np.testing.assert_array_equal(read_episode(path).scans[0], ranges)
