@@ -138,10 +138,6 @@ class Registry(Generic[T]):
         """The value registered as :meth:`resolve` ``(name)``."""
         return self._entries[self.resolve(name)].value
 
-    def entry(self, name: str) -> RegistryEntry[T]:
-        """The entry (id, value, tags, description) that ``name`` resolves to."""
-        return self._entries[self.resolve(name)]
-
     def ids(self, tag: str | None = None) -> list[str]:
         """Registered ids (deprecated aliases left out), sorted; only those tagged ``tag`` when given."""
         return sorted(i for i, e in self._entries.items() if tag is None or tag in e.tags)
