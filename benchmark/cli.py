@@ -49,6 +49,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         resume=args.resume,
         seed=args.seed,
         time_limit_s=args.time_limit,
+        success_radius_m=args.success_radius,
+        robot=args.robot,
         step_timeout_s=args.step_timeout,
         isolate=not args.in_process,
         policy_kwargs=kwargs,
@@ -100,7 +102,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--no-mcap", action="store_true", help="do not log episodes to MCAP")
     r.add_argument("--resume", action="store_true", help="finish an interrupted run in --out")
     r.add_argument("--seed", type=int, default=0)
-    r.add_argument("--time-limit", type=float, default=200.0, help="simulated seconds per episode (default 200)")
+    r.add_argument("--time-limit", type=float, default=None,
+                   help="simulated seconds per episode (default: the suite's protocol, 200 s for paper12-v0)")
+    r.add_argument("--success-radius", type=float, default=None,
+                   help="success radius, m (default: the suite's protocol, 0.25 m for paper12-v0, 1 m for barn-v0)")
+    r.add_argument("--robot", default=None,
+                   help="robot preset: paper, turtlebot4, jackal (default: the suite's protocol)")
     r.add_argument("--step-timeout", type=float, default=5.0, help="wall-clock seconds per policy step")
     r.add_argument("--in-process", action="store_true", help="run the policy in the worker (no isolation)")
     r.add_argument("--log-map-every", type=int, default=1, help="log the local map every k-th step (0: never)")

@@ -103,10 +103,11 @@ class NavEnv(gymnasium.Env):
         observation: Observation name (see :mod:`benchmark.observations`), e.g. ``local_map``.
         action: ``dqn`` (3 discrete actions) or ``td3`` (continuous).
         lidar: LiDAR settings (a LidarConfig or a mapping of its fields).
-        robot: Robot preset name.
+        robot: Robot preset name (default: the suite protocol's, ``paper`` for DESIGN.md's suites).
         observation_settings: Keyword settings of the observation.
         reward: Reward constants; default the paper's for ``action``.
-        time_limit_s: Simulated-time limit, s.
+        time_limit_s: Simulated-time limit, s (default: the suite protocol's, 200 s for DESIGN.md's suites).
+        goal_tolerance: Success radius, m (default: the suite protocol's, 0.25 m for DESIGN.md's suites).
         max_steps: Step limit (default ``time_limit_s / control_period``).
         control_period: Seconds per step.
         log_dir: When given, each episode is logged to ``log_dir/episode_XXXX.mcap`` (benchmark.log).
@@ -127,10 +128,11 @@ class NavEnv(gymnasium.Env):
         observation: str = "local_map",
         action: Literal["dqn", "td3"] = "dqn",
         lidar: LidarConfig | Mapping[str, Any] | None = None,
-        robot: str = "paper",
+        robot: str | None = None,
         observation_settings: Mapping[str, Any] | None = None,
         reward: RewardConfig | None = None,
-        time_limit_s: float = 200.0,
+        time_limit_s: float | None = None,
+        goal_tolerance: float | None = None,
         max_steps: int | None = None,
         control_period: float = 0.1,
         log_dir: str | os.PathLike[str] | None = None,
@@ -147,6 +149,12 @@ class NavEnv(gymnasium.Env):
         lidar_cfg = lidar if isinstance(lidar, LidarConfig) else LidarConfig.from_mapping(lidar)
         self.suite = load_suite(suite, suite_root)
         self.suite_scene = self.suite.scene(scene)
+        self.protocol = self.suite.protocol.override(
+            robot=robot, time_limit_s=time_limit_s, success_radius_m=goal_tolerance
+        )
+        """The episode protocol in force: the suite's, with this env's overrides."""
+        self.goal_tolerance = self.protocol.success_radius_m
+        robot, time_limit_s = self.protocol.robot, self.protocol.time_limit_s
         self.action_kind = action
         self.reward_config = reward or REWARDS[action]
         self.render_mode = render_mode
@@ -249,7 +257,7 @@ class NavEnv(gymnasium.Env):
         distance, _ = goal_in_agent_frame(result.pose, self._episode.goal)
         cfg = self.reward_config
         terms = {"step": cfg.step, "success": 0.0, "collision": 0.0, "nav": 0.0}
-        if distance < GOAL_TOLERANCE:
+        if distance < self.goal_tolerance:
             terms["success"], outcome = cfg.success, "success"
         elif result.collided:
             terms["collision"], outcome = cfg.collision, "collision"
@@ -311,7 +319,7 @@ class NavEnv(gymnasium.Env):
             return col, row  # OpenCV points are (x, y) = (col, row)
 
         if self._episode is not None:
-            cv2.circle(image, px(*self._episode.goal), int(GOAL_TOLERANCE / res), (0, 170, 0), -1)
+            cv2.circle(image, px(*self._episode.goal), int(self.goal_tolerance / res), (0, 170, 0), -1)
             x, y, yaw = self.world.pose
             cv2.circle(image, px(x, y), max(1, int(self.world.robot.radius / res)), (30, 60, 220), -1)
             tip = px(x + self.world.robot.radius * math.cos(yaw), y + self.world.robot.radius * math.sin(yaw))

@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass
 
 from benchmark.errors import WorldError
+from scenegen.importers.barn import BARN_ROBOT_RADIUS
 from scenegen.navigability import ROBOT_RADIUS
 
 __all__ = ["ROBOTS", "RobotPreset", "get_robot", "robot_urdf", "unicycle_step"]
@@ -52,11 +53,14 @@ ROBOTS: dict[str, RobotPreset] = {
     "turtlebot4": RobotPreset(
         "turtlebot4", radius=0.17, height=0.35, lidar_height=0.2, v_max=0.31, w_max=1.90, accel_v=1.0, accel_w=4.0
     ),
+    # A Clearpath Jackal as BARN runs it: a disc of half its 0.430 m width (scenegen.importers.barn explains why),
+    # up to 2 m/s and 3.14 rad/s (the BARN Challenge's learning environments), velocity tracking as the paper's.
+    "jackal": RobotPreset("jackal", radius=BARN_ROBOT_RADIUS, height=0.25, lidar_height=0.2, v_max=2.0, w_max=3.14),
 }
 
 
 def get_robot(robot: str | RobotPreset) -> RobotPreset:
-    """A preset by name (``paper``, ``turtlebot4``) or the preset itself."""
+    """A preset by name (``paper``, ``turtlebot4``, ``jackal``) or the preset itself."""
     if isinstance(robot, RobotPreset):
         return robot
     if robot not in ROBOTS:

@@ -43,6 +43,7 @@ from benchmark.worker import (
     worker_init,
 )
 from metrics.atomic_write import write_atomic
+from metrics.errors import ScenebenchError
 from scenegen.suites import load_suite
 
 __all__ = ["CLEARANCE_CAP_M", "EpisodeTask", "RunConfig", "RunError", "run", "run_episode"]
@@ -72,7 +73,9 @@ class RunConfig:
         mcap: Log every episode to MCAP under ``out/mcap/<scene>/``.
         resume: Continue a run in ``out``, skipping finished episodes.
         seed: Base seed; episode seeds derive from it, the scene and the episode index.
-        time_limit_s: Simulated-time limit per episode, s.
+        time_limit_s: Simulated-time limit per episode, s (default: the suite protocol's).
+        success_radius_m: Success radius, m (default: the suite protocol's).
+        robot: Robot preset (default: the suite protocol's).
         step_timeout_s: Wall-clock seconds the policy may take per ``act``.
         isolate: Run the policy in its own process (default); False runs it in the worker (faster, no timeout).
         policy_kwargs: Keyword arguments of the policy factory.
@@ -92,7 +95,9 @@ class RunConfig:
     mcap: bool = True
     resume: bool = False
     seed: int = 0
-    time_limit_s: float = 200.0
+    time_limit_s: float | None = None
+    success_radius_m: float | None = None
+    robot: str | None = None
     step_timeout_s: float = 5.0
     isolate: bool = True
     policy_kwargs: Mapping[str, Any] = field(default_factory=dict)
@@ -107,6 +112,8 @@ class RunConfig:
             "policy_kwargs": dict(self.policy_kwargs),
             "seed": self.seed,
             "time_limit_s": self.time_limit_s,
+            "success_radius_m": self.success_radius_m,
+            "robot": self.robot,
         }
 
 
@@ -116,9 +123,24 @@ def episode_seed(base: int, scene: str, episode: int) -> int:
 
 
 # -- main side ----------------------------------------------------------------------------------------------------
+def _barn_reference(scene_path: Path) -> tuple[float, float]:
+    """(path length m, speed m/s) of BARN's optimal time, from the scene's ``barn.json`` (``barn-v0``)."""
+    try:
+        info = json.loads((scene_path / "barn.json").read_text())
+        return float(info["path_length_m"]), float(info["v_max"])
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise RunError(f"{str(scene_path / 'barn.json')!r} is missing or corrupt ({err}); rebuild the suite") from None
+
+
 def plan(cfg: RunConfig) -> tuple[Any, list[EpisodeTask]]:
     """The suite and every task of the run, in (scene, episode) order."""
     suite = load_suite(cfg.suite, cfg.suite_root)
+    try:
+        protocol = suite.protocol.override(
+            time_limit_s=cfg.time_limit_s, success_radius_m=cfg.success_radius_m, robot=cfg.robot
+        )
+    except ScenebenchError as err:
+        raise RunError(f"protocol override: {err}") from None
     ids = [s.id for s in suite.scenes]
     scenes = list(cfg.scenes) if cfg.scenes else ids
     unknown = [s for s in scenes if s not in ids]
@@ -130,11 +152,12 @@ def plan(cfg: RunConfig) -> tuple[Any, list[EpisodeTask]]:
         k = count if cfg.episodes is None else cfg.episodes
         if not 1 <= k <= count:
             raise RunError(f"--episodes {k} must be in 1..{count} (scene {scene} has {count} fixed episodes)")
+        reference = _barn_reference(suite.scene(scene).path) if protocol.reference == "barn" else (None, None)
         for e in range(k):
             tasks.append(EpisodeTask(
                 str(suite.path), suite.name, scene, e, episode_seed(cfg.seed, scene, e), cfg.policy,
-                dict(cfg.policy_kwargs), str(cfg.out), cfg.mcap, cfg.time_limit_s, cfg.step_timeout_s, cfg.isolate,
-                cfg.log_map_every,
+                dict(cfg.policy_kwargs), str(cfg.out), cfg.mcap, protocol.time_limit_s, cfg.step_timeout_s,
+                cfg.isolate, cfg.log_map_every, protocol.success_radius_m, protocol.robot, *reference,
             ))  # fmt: skip
     return suite, tasks
 
@@ -273,7 +296,10 @@ def _ray_lane(tasks: list[EpisodeTask], slots: int) -> list[dict[str, Any]]:
 def _check_inputs(cfg: RunConfig) -> None:
     """What must hold before anything is written: finite positive limits, a seed numpy accepts, keyword arguments
     as a mapping, a policy that resolves (a typo is one error, not a run of ``error`` rows)."""
-    for flag, value in (("--time-limit", cfg.time_limit_s), ("--step-timeout", cfg.step_timeout_s)):
+    for flag, value in (("--time-limit", cfg.time_limit_s), ("--step-timeout", cfg.step_timeout_s),
+                        ("--success-radius", cfg.success_radius_m)):  # fmt: skip
+        if value is None and flag != "--step-timeout":
+            continue  # the suite's protocol decides
         if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
             raise RunError(f"{flag} {value!r} must be a positive number of seconds")
     if not (isinstance(cfg.seed, int) and cfg.seed >= 0):

@@ -63,6 +63,10 @@ class EpisodeTask:
     step_timeout_s: float
     isolate: bool
     log_map_every: int
+    success_radius_m: float = 0.25
+    robot: str = "paper"
+    reference_length_m: float | None = None
+    reference_v_max: float | None = None
 
 
 # One cache per worker process: envs per (scene, slot), policy processes per policy, grids' graphs per scene.
@@ -83,7 +87,7 @@ def _policy(task: EpisodeTask) -> Policy:
 
 def _env(task: EpisodeTask, spec: ObservationSpec, slot: int = 0) -> NavEnv:
     key = (task.suite, task.scene, spec.name, json.dumps(dict(spec.settings), sort_keys=True), spec.lidar,
-           task.time_limit_s, task.log_map_every, slot)  # fmt: skip
+           task.time_limit_s, task.log_map_every, task.success_radius_m, task.robot, slot)  # fmt: skip
     if key not in _CACHE["envs"]:
         # Tasks come scene by scene: a slot's env of another scene is done with (this bounds open PyBullet
         # clients to about one per slot).
@@ -97,6 +101,8 @@ def _env(task: EpisodeTask, spec: ObservationSpec, slot: int = 0) -> NavEnv:
             lidar=spec.lidar,
             action="td3",
             time_limit_s=task.time_limit_s,
+            goal_tolerance=task.success_radius_m,
+            robot=task.robot,
             log_map_every=task.log_map_every,
         )
     return _CACHE["envs"][key]
@@ -170,13 +176,21 @@ class EpisodeRun:
         self.outcome, self.error = "error", message
         self.env.end_episode({"outcome": "error", "error": message, "steps": self.steps})
 
+    def _barn_score(self, success: bool, optimal: float) -> float:
+        """BARN's score: against BARN's own path length and speed where the protocol says so (``barn-v0``), else
+        against the grid's shortest path at the robot's top speed."""
+        task, period = self.task, self.env.world.control_period
+        if task.reference_length_m is not None and task.reference_v_max is not None:
+            return barn_score(success, task.reference_length_m, self.steps * period, task.reference_v_max)
+        return barn_score(success, optimal, self.steps * period, self.env.world.robot.v_max)
+
     def row(self) -> dict[str, Any]:
         """The results row (columns of :data:`benchmark.results.COLUMNS`)."""
         task, env = self.task, self.env
         episode = env.fixed_episodes[task.episode]
         optimal = _optimal_length(env, episode.start, episode.goal)
         success = self.outcome == "success"
-        period, robot = env.world.control_period, env.world.robot
+        period = env.world.control_period
         row = error_row(task, self.error)
         row.update(
             outcome=self.outcome,
@@ -184,7 +198,7 @@ class EpisodeRun:
             path_length_m=self.path,
             optimal_length_m=optimal if math.isfinite(optimal) else math.nan,
             spl=spl(success, optimal, self.path),
-            barn_score=barn_score(success, optimal, self.steps * period, robot.v_max),
+            barn_score=self._barn_score(success, optimal),
             min_clearance_m=self.clearance,
             mean_abs_w=self.abs_w / self.steps if self.steps else math.nan,
             steps=self.steps,

@@ -1,8 +1,12 @@
 """Episode scores, defined once (DESIGN.md section 5); the runner, the statistics and the leaderboard call these.
 
 * SPL (Anderson et al. 2018): S * L_opt / max(L_path, L_opt) for one episode.
-* BARN score (Perille et al. 2020, with DESIGN.md's bounds): 1[success] * OT / clip(T, 2 OT, 8 OT), where
-  OT = L_opt / v_max is the optimal time and T the episode time.
+* BARN score as the BARN Challenge defines it (its ``run.py``; Xiao et al. 2022, "Autonomous ground navigation in
+  highly constrained spaces: lessons learned from the BARN Challenge at ICRA 2022"): 1[success] * OT /
+  clip(T, 4 OT, 8 OT), where OT = L_opt / v_max is the optimal time and T the episode time. DESIGN.md section 5
+  wrote 2 OT as the lower bound; the issue on BARN asks for the challenge's definition, which is 4 OT. BARN's
+  challenge takes L_opt from its own path and v_max = 2 m/s; the runner does that on ``barn-v0`` and uses the
+  grid's shortest path and the robot's top speed elsewhere.
 * The episode outcomes and the success rate over a set of episodes, which every table and score counts the same way.
 """
 
@@ -50,7 +54,7 @@ def spl(success: bool, optimal_length: float, path_length: float) -> float:
 
 
 def barn_score(success: bool, optimal_length: float, time_s: float, v_max: float) -> float:
-    """BARN score in [0, 0.5]: 1[success] * OT / clip(T, 2 OT, 8 OT), OT = optimal_length / v_max.
+    """BARN score in [0, 0.25]: 1[success] * OT / clip(T, 4 OT, 8 OT), OT = optimal_length / v_max.
 
     Args:
         success: Whether the episode reached the goal.
@@ -67,4 +71,4 @@ def barn_score(success: bool, optimal_length: float, time_s: float, v_max: float
     ot = optimal_length / v_max
     if ot <= 0:
         return 0.0
-    return ot / min(max(time_s, 2 * ot), 8 * ot)
+    return ot / min(max(time_s, 4 * ot), 8 * ot)

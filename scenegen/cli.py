@@ -91,7 +91,7 @@ def _cmd_generate(args: argparse.Namespace) -> int:
 
 
 def _cmd_suite_build(args: argparse.Namespace) -> int:
-    out = build_suite(args.name, args.root, only=args.scenes.split(",") if args.scenes else None)
+    out = build_suite(args.name, args.root, only=args.scenes.split(",") if args.scenes else None, source=args.source)
     print(f"built {args.name} in {out}")
     return 0
 
@@ -100,11 +100,48 @@ def _cmd_suite_list(args: argparse.Namespace) -> int:
     for name in sorted(SUITES):
         spec = get_suite_spec(name)
         built = (suite_dir(name, args.root) / "suite.json").exists()
-        print(
-            f"{name:16s} {len(spec.scenes):4d} scenes x {spec.episodes_per_scene:3d} episodes  "
-            f"{'built' if built else 'not built'}"
-        )
+        scenes = f"{len(spec.scenes):4d} scenes" if spec.builder is None else "imported   "
+        print(f"{name:16s} {scenes} x {spec.episodes_per_scene:3d} episodes  {'built' if built else 'not built'}")
     return 0
+
+
+def _cmd_import_sdf(args: argparse.Namespace) -> int:
+    from scenegen.importers import import_sdf
+
+    bounds = _floats(args.bounds, 4, "--bounds") if args.bounds else None
+    imported = import_sdf(args.world, scene_id=args.id, bounds=bounds)  # type: ignore[arg-type]
+    export_scene(imported.scene, args.out, args.resolution)
+    print(f"wrote {args.out}: {len(imported.scene.obstacles)} obstacles, {imported.scene.width_m:g} x "
+          f"{imported.scene.height_m:g} m, world origin {imported.origin}")  # fmt: skip
+    return 0
+
+
+def _cmd_import_map(args: argparse.Namespace) -> int:
+    from scenegen.importers import import_map
+
+    imported = import_map(args.map, scene_id=args.id, unknown_as=args.unknown_as, resolution=args.resolution)
+    export_scene(imported.scene, args.out, float(imported.scene.params["resolution"]))
+    print(f"wrote {args.out}: {len(imported.scene.obstacles)} boxes, {imported.scene.width_m:g} x "
+          f"{imported.scene.height_m:g} m at {imported.scene.params['resolution']} m/px")  # fmt: skip
+    return 0
+
+
+def _cmd_import_barn(args: argparse.Namespace) -> int:
+    from scenegen.importers.builders import build_barn_suite
+
+    out = build_barn_suite(Path(args.out), args.source)
+    print(f"built barn-v0 in {out}")
+    return 0
+
+
+def _floats(text: str, count: int, flag: str) -> tuple[float, ...]:
+    try:
+        values = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        values = ()
+    if len(values) != count:
+        raise ScenegenError(f"{flag} {text!r} must be {count} comma-separated numbers")
+    return values
 
 
 def _cmd_suite_show(args: argparse.Namespace) -> int:
@@ -126,7 +163,8 @@ def print_suite_summary(name: str, root: str | None = None) -> None:
     for entry in suite.scenes:
         summary = summarize_scene(entry.scene(), entry.map(), suite.info["robot_radius"])
         print(
-            f"{entry.id:10s} {summary['family']:20s} {summary['seed']:6d} {summary['free_share']:6.3f} "
+            f"{entry.id:10s} {summary['family']:20s} {summary['seed'] if summary['seed'] is not None else '-':>6} "
+            f"{summary['free_share']:6.3f} "
             f"{sum(summary['obstacles'].values()):5d} {len(entry.episodes()):8d}  {summary['hash']}"
         )
 
@@ -176,6 +214,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     build.add_argument("name")
     build.add_argument("--root", default=None, help="parent folder (default: the shipped data/suites)")
     build.add_argument("--scenes", default=None, help="comma-separated scene ids to build (default: all)")
+    build.add_argument("--from", dest="source", default=None,
+                       help="data an imported suite is built from (barn-v0: BARN's folder or .tar.xz; default: the"
+                       " copy under data/)")  # fmt: skip
     build.set_defaults(func=_cmd_suite_build)
     lst = suite.add_parser("list", help="list registered suites")
     lst.add_argument("--root", default=None)
@@ -186,6 +227,28 @@ def register(sub: argparse._SubParsersAction) -> None:
     show.add_argument("--png", default=None, help="also write a picture of the scenes' maps to this PNG")
     show.add_argument("--limit", type=int, default=24, help="scenes in the picture (default 24)")
     show.set_defaults(func=_cmd_suite_show)
+
+    imp = sub.add_parser("import", help="import the field's worlds: Gazebo SDF, BARN, map_server maps").add_subparsers(
+        dest="import_cmd", required=True
+    )
+    sdf = imp.add_parser("sdf", help="a Gazebo SDF world (static boxes and cylinders) -> a scene folder")
+    sdf.add_argument("world", help="the .world / .sdf file")
+    sdf.add_argument("--out", required=True, help="scene folder to write")
+    sdf.add_argument("--id", default=None, help="scene id (default: the file name)")
+    sdf.add_argument("--bounds", default=None, help="xmin,ymin,xmax,ymax of the world that becomes the scene, m")
+    sdf.add_argument("--resolution", type=float, default=0.05, help="map resolution of the folder, m/px")
+    sdf.set_defaults(func=_cmd_import_sdf)
+    imap = imp.add_parser("map", help="an occupancy map (map_server YAML, PNG/PGM) -> a scene folder of boxes")
+    imap.add_argument("map", help="the .yaml (or a bare image)")
+    imap.add_argument("--out", required=True, help="scene folder to write")
+    imap.add_argument("--id", default=None, help="scene id (default: the file name)")
+    imap.add_argument("--unknown-as", choices=("occupied", "free"), default="occupied")
+    imap.add_argument("--resolution", type=float, default=None, help="m/px of a bare image (default 0.05)")
+    imap.set_defaults(func=_cmd_import_map)
+    barn = imp.add_parser("barn", help="BARN's 300 worlds -> suite barn-v0")
+    barn.add_argument("source", help="BARN's folder (holding BARN/world_N.world, path_N.npy) or its .tar.xz")
+    barn.add_argument("--out", required=True, help="suite folder to write")
+    barn.set_defaults(func=_cmd_import_barn)
 
     scene = sub.add_parser("scene", help="inspect scenes").add_subparsers(dest="scene_cmd", required=True)
     sshow = scene.add_parser("show", help="summary of a scene folder, scene.json or map YAML")

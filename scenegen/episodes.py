@@ -10,13 +10,16 @@ import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from scenegen.errors import SceneGenerationError, SuiteError
-from scenegen.navigability import ROBOT_RADIUS, clearance_m, navigability
+from scenegen.navigability import ROBOT_RADIUS, clearance_m, inflate, navigability
 from scenegen.raster import DEFAULT_RESOLUTION, pixel_centers
 
-__all__ = ["EPISODES_FORMAT_VERSION", "Episode", "episodes_from_json", "episodes_to_json", "sample_episodes"]
+__all__ = [
+    "EPISODES_FORMAT_VERSION", "Episode", "check_episodes", "episodes_from_json", "episodes_to_json", "sample_episodes",
+]  # fmt: skip
 
 EPISODES_FORMAT_VERSION = 1
 
@@ -80,6 +83,62 @@ def sample_episodes(
     raise SceneGenerationError(
         f"found {len(episodes)} of {count} episodes >= {min_distance} m apart in {max_tries} tries"
     )
+
+
+def check_episodes(
+    grid: np.ndarray,
+    episodes: Sequence[Episode],
+    scene_id: str,
+    *,
+    height_m: float | None = None,
+    resolution: float = DEFAULT_RESOLUTION,
+    robot_radius: float = ROBOT_RADIUS,
+    margin: float = 0.05,
+) -> list[Episode]:
+    """Checks fixed episodes on a (H, W) occupancy grid (1 = obstacle) and returns them renumbered 0..N-1.
+
+    Each start and goal must be finite, inside the map, with clearance >= ``robot_radius + margin`` m, and the goal
+    reachable from the start: in the same 8-connected component of the robot-inflated grid (the runner's
+    shortest-path graph).
+
+    Raises:
+        SuiteError: the first bad episode, named with the failed check and its value.
+    """
+    height_m = grid.shape[0] * resolution if height_m is None else height_m
+    width_m = grid.shape[1] * resolution
+    clearance = clearance_m(grid, resolution)
+    free = (inflate(grid, robot_radius, resolution) == 0).astype(np.uint8)
+    _, labels = cv2.connectedComponents(free, connectivity=8)
+    out = []
+    if not episodes:
+        raise SuiteError(f"scene {scene_id}: no episodes given; give at least one ((x, y, yaw), (x, y))")
+    for k, e in enumerate(episodes):
+        where = f"scene {scene_id} episode {k}"
+        values = (*e.start, *e.goal)
+        if len(e.start) != 3 or len(e.goal) != 2 or not all(np.isfinite(values)):
+            raise SuiteError(f"{where}: start {e.start!r} / goal {e.goal!r} must be finite (x, y, yaw) / (x, y)")
+        cells = []
+        for name, (x, y) in (("start", e.start[:2]), ("goal", e.goal)):
+            if not (0.0 <= x < width_m and 0.0 <= y < height_m):
+                raise SuiteError(
+                    f"{where}: {name} ({x:.3f}, {y:.3f}) lies outside the {width_m:g} x {height_m:g} m scene"
+                )
+            r = min(int((height_m - y) / resolution), grid.shape[0] - 1)
+            c = min(int(x / resolution), grid.shape[1] - 1)
+            need = robot_radius + margin
+            if clearance[r, c] < need - 1e-9:
+                raise SuiteError(
+                    f"{where}: {name} ({x:.3f}, {y:.3f}) has clearance {clearance[r, c]:.3f} m < {need:.3f} m (robot"
+                    f" radius + {margin} m); move it into free space"
+                )
+            cells.append(labels[r, c])
+        if cells[0] != cells[1] or cells[0] == 0:
+            raise SuiteError(
+                f"{where}: goal {tuple(e.goal)} cannot be reached from start {tuple(e.start[:2])} by a robot of radius"
+                f" {robot_radius} m (different free regions of the inflated map); choose a reachable pair"
+            )
+        out.append(Episode(k, tuple(float(v) for v in e.start), tuple(float(v) for v in e.goal)))  # type: ignore[arg-type]
+    return out
 
 
 def episodes_to_json(episodes: Sequence[Episode], scene_id: str, scene_hash: str, params: dict) -> str:

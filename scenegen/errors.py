@@ -5,8 +5,8 @@ from __future__ import annotations
 from metrics.scenebench_error import ScenebenchError
 
 __all__ = [
-    "ConfigError", "MapFormatError", "SceneFormatError", "SceneGenerationError", "ScenebenchError", "ScenegenError",
-    "SuiteError",
+    "ConfigError", "ImportFormatError", "MapFormatError", "SceneFormatError", "SceneGenerationError",
+    "ScenebenchError", "ScenegenError", "SuiteError",
 ]  # fmt: skip
 
 
@@ -32,3 +32,7 @@ class SceneGenerationError(ScenegenError, RuntimeError):
 
 class SuiteError(ScenegenError, ValueError):
     """An unknown suite, a corrupt suite folder, or a suite build that cannot be written."""
+
+
+class ImportFormatError(ScenegenError, ValueError):
+    """A world or map from another tool (Gazebo SDF, BARN, map_server) that cannot be represented as a Scene."""

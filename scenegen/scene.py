@@ -116,6 +116,16 @@ class Obstacle:
             return Polygon(self.corners())
         return Polygon(self.vertices)
 
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """Exact (xmin, ymin, xmax, ymax) of the footprint, m (the analytic circle, not its 64-gon)."""
+        if self.kind in CIRCLE_KINDS:
+            (cx, cy), r = self.center, self.radius
+            return (cx - r, cy - r, cx + r, cy + r)
+        points = self.corners() if self.kind in RECT_KINDS else self.vertices
+        xs, ys = [p[0] for p in points], [p[1] for p in points]
+        return (min(xs), min(ys), max(xs), max(ys))
+
     def corners(self) -> tuple[tuple[float, float], ...]:
         """Four corners of a rectangle, counter-clockwise, m."""
         cx, cy = self.center
@@ -197,11 +207,12 @@ class Scene:
         object.__setattr__(self, "obstacles", tuple(self.obstacles))
         # A deep-frozen private copy: neither the caller's dict nor ``scene.params[...] = ...`` can change the scene.
         object.__setattr__(self, "params", _freeze(json.loads(json.dumps(dict(self.params), sort_keys=True))))
-        bounds = shapely.box(0.0, 0.0, self.width_m, self.height_m)
+        tol = 1e-9
         for i, obstacle in enumerate(self.obstacles):
-            if not bounds.buffer(1e-9).covers(obstacle.geometry):
+            xmin, ymin, xmax, ymax = obstacle.bounds
+            if xmin < -tol or ymin < -tol or xmax > self.width_m + tol or ymax > self.height_m + tol:
                 raise SceneFormatError(
-                    f"obstacle {i} ({obstacle.kind}, bounds {tuple(round(b, 3) for b in obstacle.geometry.bounds)})"
+                    f"obstacle {i} ({obstacle.kind}, bounds {tuple(round(b, 3) for b in obstacle.bounds)})"
                     f" lies outside the {self.width_m} x {self.height_m} m scene; move it inside or enlarge the scene"
                 )
 

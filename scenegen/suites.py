@@ -22,7 +22,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -31,13 +31,14 @@ import numpy as np
 from tqdm import tqdm
 
 from metrics.registry import Registry
-from scenegen.episodes import Episode, episodes_from_json, episodes_to_json, sample_episodes
+from scenegen.episodes import Episode, check_episodes, episodes_from_json, episodes_to_json, sample_episodes
 from scenegen.errors import ScenegenError, SuiteError
 from scenegen.export import export_scene, load_scene
 from scenegen.families import generate_scene, get_family
 from scenegen.mapio import load_map
 from scenegen.navigability import ROBOT_RADIUS
 from scenegen.occupancy import DEFAULT_RESOLUTION, OccupancyMap
+from scenegen.protocol import DEFAULT_PROTOCOL, Protocol
 from scenegen.scene import Scene
 
 __all__ = [
@@ -88,18 +89,24 @@ class SuiteSpec:
         scenes: Scene specs, in order.
         splits: Named seed ranges [start, stop) (procgen-style), empty when the suite has no splits.
         robot_radius: Robot radius the episodes' clearance is computed for, m.
+        protocol: How its episodes are run and judged (written to ``suite.json`` when not DESIGN.md's default).
+        builder: For suites imported from data that is not ours (BARN, real maps): ``builder(out, source)``
+            writes the suite into ``out`` from ``source`` (None: the builder's default source) and returns ``out``;
+            such a suite declares no scenes of its own.
     """
 
     name: str
     description: str
     episodes_per_scene: int
     scenes: tuple[SceneSpec, ...]
-    splits: Mapping[str, tuple[int, int]] = field(default_factory=dict)
+    splits: Mapping[str, Any] = field(default_factory=dict)
     robot_radius: float = ROBOT_RADIUS
+    protocol: Protocol = DEFAULT_PROTOCOL
+    builder: Callable[[Path, str | None], Path] | None = field(default=None, compare=False)
 
     def spec_dict(self) -> dict[str, Any]:
         """JSON form of the declaration."""
-        return {
+        out = {
             "name": self.name,
             "description": self.description,
             "episodes_per_scene": self.episodes_per_scene,
@@ -110,6 +117,9 @@ class SuiteSpec:
                 for s in self.scenes
             ],
         }
+        if self.protocol != DEFAULT_PROTOCOL:  # published suites built before protocols keep their bytes
+            out["protocol"] = self.protocol.to_dict()
+        return out
 
 
 def _paper12() -> SuiteSpec:
@@ -198,6 +208,23 @@ SUITES.register("paper12-v0", _paper12, tags=("paper",), description="the paper'
 SUITES.register("procedural-v0", _procedural, tags=("procedural",), description="300 scenes over eight families")
 
 
+def _barn() -> SuiteSpec:
+    from scenegen.importers.builders import BARN_PROTOCOL, build_barn_suite  # the importers build on this module
+
+    return SuiteSpec("barn-v0", "BARN's 300 worlds (imported: `scenebench suite build barn-v0 [--from DIR]`)", 1, (),
+                     protocol=BARN_PROTOCOL, builder=build_barn_suite)  # fmt: skip
+
+
+def _real_maps() -> SuiteSpec:
+    from scenegen.importers.builders import build_real_maps_suite
+
+    return SuiteSpec("real-maps-v0", "three real map_server maps (imported)", 20, (), builder=build_real_maps_suite)
+
+
+SUITES.register("barn-v0", _barn, tags=("imported", "barn"), description="BARN's 300 worlds, BARN's protocol")
+SUITES.register("real-maps-v0", _real_maps, tags=("imported", "real"), description="three real map_server maps")
+
+
 def get_suite_spec(name: str) -> SuiteSpec:
     """The declared suite ``name`` (an id, or a bare name for its newest version); an unknown name suggests the
     nearest one.
@@ -227,22 +254,29 @@ def write_scene_with_episodes(
     rng_seed: list[int],
     robot_radius: float = ROBOT_RADIUS,
     resolution: float = DEFAULT_RESOLUTION,
+    fixed: Sequence[Episode] | None = None,
 ) -> list[Episode]:
-    """Exports ``scene`` into ``out`` with its map at ``resolution`` m/px and writes ``count`` fixed episodes drawn
-    from ``default_rng(rng_seed)`` on that map."""
+    """Exports ``scene`` into ``out`` with its map at ``resolution`` m/px and writes its episodes: ``fixed`` ones
+    (validated on that map, :func:`scenegen.episodes.check_episodes`) or ``count`` drawn from
+    ``default_rng(rng_seed)``."""
     export_scene(scene, out, resolution)
     occupancy = load_map(out / "map.yaml")
-    params = {"robot_radius": robot_radius, "margin": 0.05, "min_distance": 1.0, "rng": list(rng_seed)}
-    episodes = sample_episodes(
-        occupancy.grid,
-        count,
-        np.random.default_rng(rng_seed),
-        height_m=scene.height_m,
-        resolution=occupancy.resolution,
-        robot_radius=robot_radius,
-        margin=0.05,
-        min_distance=1.0,
-    )
+    if fixed is not None:
+        episodes = check_episodes(occupancy.grid, fixed, scene.id, height_m=scene.height_m,
+                                  resolution=occupancy.resolution, robot_radius=robot_radius, margin=0.05)  # fmt: skip
+        params: dict[str, Any] = {"robot_radius": robot_radius, "margin": 0.05, "fixed": True}
+    else:
+        params = {"robot_radius": robot_radius, "margin": 0.05, "min_distance": 1.0, "rng": list(rng_seed)}
+        episodes = sample_episodes(
+            occupancy.grid,
+            count,
+            np.random.default_rng(rng_seed),
+            height_m=scene.height_m,
+            resolution=occupancy.resolution,
+            robot_radius=robot_radius,
+            margin=0.05,
+            min_distance=1.0,
+        )
     (out / "episodes.json").write_text(episodes_to_json(episodes, scene.id, scene.content_hash, params))
     return episodes
 
@@ -268,34 +302,69 @@ def write_suite(
     seed: int = 0,
     robot_radius: float = ROBOT_RADIUS,
     description: str = "",
-    resolution: float = DEFAULT_RESOLUTION,
+    resolution: float | Mapping[str, float] = DEFAULT_RESOLUTION,
+    *,
+    episodes: Mapping[str, Sequence[Episode | tuple[Sequence[float], Sequence[float]]]] | None = None,
+    protocol: Protocol | None = None,
+    splits: Mapping[str, str] | None = None,
+    extras: Mapping[str, Mapping[str, Any]] | None = None,
+    progress: bool = False,
 ) -> Path:
-    """Writes a suite of your own scenes (hand-built, generated or from maps) that :func:`load_suite` opens.
+    """Writes a suite of your own scenes (hand-built, generated, imported) that :func:`load_suite` opens.
 
-    Episodes of the i-th scene are drawn from ``numpy.random.default_rng([seed, i, 1])``; the scenes' maps are
-    rasterised at ``resolution`` m/px (everything downstream reads it from ``map.yaml``).
+    Args:
+        folder: Suite folder (created).
+        name: Suite name.
+        scenes: The scenes, unique ids.
+        episodes_per_scene: Episodes drawn per scene when ``episodes`` is not given; those of the i-th scene come
+            from ``numpy.random.default_rng([seed, i, 1])``.
+        seed: Seed of the drawn episodes.
+        robot_radius: Radius the episodes' clearance is checked for, m.
+        description: One paragraph for ``suite show``.
+        resolution: m/px of the scenes' maps (everything downstream reads it from ``map.yaml``), or one per scene id.
+        episodes: Fixed episodes per scene id, every scene given: :class:`Episode` objects or ``((x, y, yaw), (x,
+            y))`` pairs in the scene frame (m, rad). Each start and goal must lie in free space with clearance >=
+            ``robot_radius`` + 0.05 m and in one connected region; a bad one is an error naming it.
+        protocol: The suite's episode protocol (default DESIGN.md's).
+        splits: Split name per scene id (``suite.split(NAME)`` then selects them).
+        extras: Extra JSON files per scene id, ``{scene_id: {file_name: data}}`` (BARN's ``barn.json``).
+        progress: Show a progress bar.
 
     Returns:
         The suite folder.
+
+    Raises:
+        SuiteError: duplicate ids, a bad episode, or a folder that cannot be written.
     """
     out = Path(folder)
     scenes = list(scenes)
     ids = [sc.id for sc in scenes]
     if len(set(ids)) != len(ids) or not scenes:
-        raise SuiteError(f"suite {name!r} needs at least one scene and unique scene ids, got {ids}")
-    specs = tuple(SceneSpec(sc.id, sc.family, dict(sc.params), sc.seed if sc.seed is not None else -1) for sc in scenes)
+        raise SuiteError(f"suite {name!r} needs at least one scene and unique scene ids, got {ids[:20]}")
+    if episodes is not None and (missing := [i for i in ids if i not in episodes]):
+        raise SuiteError(f"episodes= gives no episodes for scene(s) {missing[:10]}; give every scene its episodes")
+    splits = dict(splits or {})
+    specs = tuple(SceneSpec(sc.id, sc.family, dict(sc.params), sc.seed if sc.seed is not None else -1,
+                            splits.get(sc.id)) for sc in scenes)  # fmt: skip
+    split_names = sorted(set(splits.values()))
     spec = SuiteSpec(
         name,
         description or f"custom suite of {len(scenes)} scenes",
-        episodes_per_scene,
+        episodes_per_scene if episodes is None else max(len(episodes[i]) for i in ids),
         specs,
+        splits={k: [i for i in ids if splits.get(i) == k] for k in split_names},
         robot_radius=robot_radius,
+        protocol=protocol or DEFAULT_PROTOCOL,
     )
     hashes = {}
-    for i, scene in enumerate(scenes):
+    for i, scene in enumerate(tqdm(scenes, desc=f"writing {name}", unit="scene", disable=not progress)):
         scene_out = out / "scenes" / scene.id
+        res = resolution[scene.id] if isinstance(resolution, Mapping) else resolution
+        fixed = None if episodes is None else [_episode(e, k) for k, e in enumerate(episodes[scene.id])]
         try:
-            write_scene_with_episodes(scene, scene_out, episodes_per_scene, [seed, i, 1], robot_radius, resolution)
+            write_scene_with_episodes(scene, scene_out, episodes_per_scene, [seed, i, 1], robot_radius, res, fixed)
+            for file_name, data in (extras or {}).get(scene.id, {}).items():
+                (scene_out / file_name).write_text(json.dumps(data, sort_keys=True, separators=(",", ":")) + "\n")
         except OSError as err:
             raise SuiteError(
                 f"cannot write suite folder {str(out)!r} ({err.strerror}); choose a writable folder"
@@ -305,25 +374,47 @@ def write_suite(
     return out
 
 
+def _episode(value: Episode | tuple[Sequence[float], Sequence[float]], index: int) -> Episode:
+    if isinstance(value, Episode):
+        return Episode(index, value.start, value.goal)
+    try:
+        start, goal = value
+        return Episode(index, tuple(float(v) for v in start), tuple(float(v) for v in goal))  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise SuiteError(
+            f"episode {index} {value!r} must be an Episode or a ((x, y, yaw), (x, y)) pair in metres and radians"
+        ) from None
+
+
 def build_suite(
     name: str,
     root: str | os.PathLike[str] | None = None,
     only: Iterable[str] | None = None,
     progress: bool = True,
+    source: str | os.PathLike[str] | None = None,
 ) -> Path:
-    """Builds suite ``name`` from its seeds into ``root/name`` (default: the shipped ``data/suites``).
+    """Builds suite ``name`` from its seeds (or, for an imported suite, from ``source``) into ``root/name``
+    (default: the shipped ``data/suites``).
 
     Args:
         name: Registered suite name.
         root: Parent folder; default :data:`DATA_DIR`/suites.
         only: Build just these scene ids (``suite.json`` is then not rewritten).
         progress: Show a progress bar.
+        source: The data an imported suite is built from (``barn-v0``: BARN's folder or tarball; default: the copy
+            shipped under ``data/``).
 
     Returns:
         The suite folder.
     """
     spec = get_suite_spec(name)
     out = suite_dir(spec.name, root)
+    if spec.builder is not None:
+        if only is not None:
+            raise SuiteError(f"suite {spec.name} is imported as a whole; build it without --only")
+        return spec.builder(out, None if source is None else str(source))
+    if source is not None:
+        raise SuiteError(f"suite {spec.name} is built from its seeds; --from is for imported suites (barn-v0, ...)")
     wanted = None if only is None else set(only)
     if wanted is not None and (missing := wanted - {s.id for s in spec.scenes}):
         raise SuiteError(f"suite {name} has no scene(s) {sorted(missing)}; see `scenebench suite show {name}`")
@@ -388,6 +479,11 @@ class Suite:
     scenes: tuple[SuiteScene, ...]
 
     @property
+    def protocol(self) -> Protocol:
+        """The suite's episode protocol (DESIGN.md's default when ``suite.json`` stores none)."""
+        return Protocol.from_mapping(self.info.get("protocol"), f"protocol of suite {self.name}")
+
+    @property
     def suite_hash(self) -> str:
         """Hash over every scene's content hash and episodes file."""
         return str(self.info["suite_hash"])
@@ -428,7 +524,35 @@ def load_suite(name_or_path: str | os.PathLike[str], root: str | os.PathLike[str
         info["suite_hash"]
     except (json.JSONDecodeError, KeyError, TypeError, ValueError, RecursionError) as err:
         raise SuiteError(f"{str(info_path)!r} is corrupt ({type(err).__name__}: {err}); rebuild the suite") from None
-    return Suite(str(info["name"]), path, info, tuple(SuiteScene(s, path / "scenes" / s.id) for s in specs))
+    suite = Suite(str(info["name"]), path, info, tuple(SuiteScene(s, path / "scenes" / s.id) for s in specs))
+    _ = suite.protocol  # a corrupt protocol fails here, not in the middle of a run
+    _verify_hashes(suite, info_path)
+    return suite
+
+
+def _verify_hashes(suite: Suite, info_path: Path) -> None:
+    """Checks every scene's ``content_hash`` and episodes file against the hashes ``suite.json`` records.
+
+    The scene's own file checks its content against its ``content_hash`` when it is read, so together an edit of
+    a scene or of its episodes anywhere is caught.
+    """
+    hashes = suite.info.get("hashes")
+    if not isinstance(hashes, dict) or set(hashes) != {s.id for s in suite.scenes}:
+        raise SuiteError(f"{str(info_path)!r} records no hashes for its scenes; rebuild the suite")
+    for s in suite.scenes:
+        recorded = hashes[s.id]
+        try:
+            episodes = hashlib.sha256((s.path / "episodes.json").read_bytes()).hexdigest()[:16]
+            scene_hash = json.loads((s.path / "scene.json").read_text()).get("content_hash")
+        except (OSError, ValueError, AttributeError) as err:
+            raise SuiteError(f"scene {s.id} of suite {suite.name} cannot be read ({err}); rebuild the suite") from None
+        for what, found in (("episodes", episodes), ("scene", scene_hash)):
+            if not isinstance(recorded, dict) or recorded.get(what) != found:
+                raise SuiteError(
+                    f"{what} of scene {s.id} in suite {suite.name} do not match the hash suite.json records (the files"
+                    f" were edited or corrupted); rebuild with `scenebench suite build`, or write your own episodes"
+                    " with write_suite(..., episodes=...)"
+                )
 
 
 def summarize_scene(scene: Scene, occupancy: OccupancyMap, robot_radius: float = ROBOT_RADIUS) -> dict[str, Any]:

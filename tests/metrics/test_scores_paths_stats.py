@@ -20,10 +20,10 @@ def test_spl_is_optimal_over_actual_length_for_successes_only() -> None:
     assert math.isnan(spl(True, math.inf, 3.0))
 
 
-def test_barn_score_clips_time_between_two_and_eight_optimal_times() -> None:
-    # optimal 5 m at 0.25 m/s: OT = 20 s
-    assert barn_score(True, 5.0, 10.0, 0.25) == pytest.approx(20 / 40)  # faster than 2 OT counts as 2 OT
-    assert barn_score(True, 5.0, 80.0, 0.25) == pytest.approx(20 / 80)
+def test_barn_score_clips_time_between_four_and_eight_optimal_times() -> None:
+    # OT = 5 m / 0.25 m/s = 20 s; the BARN Challenge's run.py: OT / clip(T, 4 OT, 8 OT).
+    assert barn_score(True, 5.0, 10.0, 0.25) == pytest.approx(20 / 80)  # faster than 4 OT counts as 4 OT
+    assert barn_score(True, 5.0, 100.0, 0.25) == pytest.approx(20 / 100)
     assert barn_score(True, 5.0, 500.0, 0.25) == pytest.approx(20 / 160)  # slower than 8 OT counts as 8 OT
     assert barn_score(False, 5.0, 30.0, 0.25) == 0.0
     with pytest.raises(MetricsError):

@@ -29,7 +29,7 @@ from metrics.similarity import (
 )
 
 TOL = 1e-5
-MAPS = Path(__file__).resolve().parents[1] / "data" / "maps"  # real map_server maps (README there)
+MAPS = Path(__file__).resolve().parents[2] / "data" / "maps"  # real map_server maps (README there)
 BACKENDS = _matching.correlation_backends(torch.device("cpu"))
 
 

@@ -157,11 +157,12 @@ def test_generate_count_0_is_rejected(tmp_path: Path, capsys: pytest.CaptureFixt
     assert_one_line_error(code, err, "--count")
 
 
-def test_suite_list_names_both_suites_with_their_sizes(capsys: pytest.CaptureFixture[str]) -> None:
+def test_suite_list_names_every_suite_with_its_size(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = run(capsys, "suite", "list")
     assert code == 0
     lines = {line.split()[0]: line for line in out.splitlines()}
-    assert set(lines) == {"paper12-v0", "procedural-v0"}
+    assert set(lines) == {"paper12-v0", "procedural-v0", "barn-v0", "real-maps-v0"}
+    assert "imported" in lines["barn-v0"] and "imported" in lines["real-maps-v0"]
     assert "12 scenes x 100 episodes" in " ".join(lines["paper12-v0"].split()) and lines["paper12-v0"].endswith("built")
     procedural = " ".join(lines["procedural-v0"].split())
     assert "20 episodes" in procedural and int(procedural.split()[1]) >= 300

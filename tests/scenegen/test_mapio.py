@@ -15,7 +15,7 @@ from metrics.errors import ScenebenchError
 from scenegen.errors import MapFormatError
 from scenegen.mapio import OccupancyMap, load_map, resample, same_resolution, save_map
 
-MAPS = Path(__file__).resolve().parents[1] / "data" / "maps"  # real map_server maps (README there)
+MAPS = Path(__file__).resolve().parents[2] / "data" / "maps"  # real map_server maps (README there)
 
 YAML_KEYS = ["image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"]
 

@@ -15,7 +15,7 @@ from scenegen.mapio import resample, save_map
 from scenegen.suites import DATA_DIR
 
 SCENES = DATA_DIR / "suites" / "paper12-v0" / "scenes"
-SHARED_MAPS = Path(__file__).resolve().parents[1] / "data" / "maps"  # real map_server maps (README there)
+SHARED_MAPS = Path(__file__).resolve().parents[2] / "data" / "maps"  # real map_server maps (README there)
 
 
 def run_json(capsys: pytest.CaptureFixture[str], argv: list[str]) -> dict:
