@@ -33,6 +33,7 @@ from benchmark.env import package_version
 from benchmark.errors import BenchmarkError
 from benchmark.policies import resolve_policy
 from benchmark.results import JOURNAL, append_row, read_journal, write_tables
+from benchmark.robot import ROBOTS
 from benchmark.worker import (
     CLEARANCE_CAP_M,
     EpisodeTask,
@@ -304,6 +305,8 @@ def _check_inputs(cfg: RunConfig) -> None:
             raise RunError(f"{flag} {value!r} must be a positive number of seconds")
     if not (isinstance(cfg.seed, int) and cfg.seed >= 0):
         raise RunError(f"--seed {cfg.seed!r} must be a non-negative integer")
+    if cfg.robot is not None and cfg.robot not in ROBOTS:
+        raise RunError(f"--robot {cfg.robot!r} is not a robot preset; use one of {sorted(ROBOTS)}")
     if not isinstance(cfg.policy_kwargs, Mapping):
         kind = type(cfg.policy_kwargs).__name__
         raise RunError(f"--policy-kwargs must be a JSON object ({{\"key\": value}}), got a {kind}")

@@ -293,6 +293,12 @@ def _load_yaml_map(yaml_path: Path, unknown_as: str) -> OccupancyMap:
     if not image_path.is_absolute():
         image_path = yaml_path.parent / image_path
 
+    if isinstance(doc["resolution"], list | tuple):
+        # Some tools write (x, y) cell sizes; map_server (and every consumer of its maps) has square cells only.
+        raise MapFormatError(
+            f"{ctx}: resolution {doc['resolution']!r} gives non-square pixels; map_server maps have one resolution "
+            "(square pixels): resample the image to square pixels and give one number"
+        )
     resolution = positive_float(doc["resolution"], "resolution", ctx)
     origin = origin_tuple(doc["origin"], ctx)
     negate = _parse_negate(doc["negate"], ctx)

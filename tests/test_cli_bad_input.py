@@ -36,6 +36,16 @@ CASES = {
                    "width_m"),
     "garbage journal": (["summary", "{garbage_run}"], "no readable episode"),
     "unwritable export": (["leaderboard", "export", "--out", "/proc/nope/x.csv"], "/proc/nope/x.csv"),
+    "success radius negative": ([*RUN, "apf", "--success-radius", "-1"], "--success-radius -1"),
+    "unknown robot": ([*RUN, "apf", "--robot", "rover"], "'rover'"),
+    "sdf mesh model": (["import", "sdf", "{mesh_world}"], "'statue'"),
+    "sdf broken xml": (["import", "sdf", "{broken_world}"], "line 3"),
+    "sdf dynamic model": (["import", "sdf", "{dynamic_world}"], "not static"),
+    "sdf include": (["import", "sdf", "{include_world}"], "model://cafe"),
+    "map non-square pixels": (["import", "map", "{nonsquare_yaml}"], "non-square"),
+    "map huge": (["import", "map", "{huge_pgm}"], "100000 x 100000"),
+    "barn missing folder": (["import", "barn", "/nonexistent/barn"], "/nonexistent/barn"),
+    "barn not barn": (["import", "barn", "{mesh_world}"], "mesh.world"),
     "curriculum a list": (["train", "dqn", "--suite", "paper12-v0", "--scene", "a", "--steps", "10", "--curriculum",
                            "{list_curriculum}"], "curriculum"),
     "pgm header of 100000 x 100000": (["scene", "show", "{huge_pgm}"], "100000 x 100000"),
@@ -85,10 +95,25 @@ def _write_tiff(path: Path) -> None:
     path.write_bytes(cv2.imencode(".tiff", image)[1].tobytes())
 
 
+def _world(models: str) -> str:
+    return f"<sdf version='1.6'><world name='default'>{models}</world></sdf>"
+
+
 # Files a case names by placeholder; each is written only for the cases that use it.
 BAD_FILES: dict[str, tuple[str, Callable[[Path], object]]] = {
     "{huge_pgm}": ("huge.pgm", lambda p: p.write_bytes(b"P5\n100000 100000\n255\n")),  # the header alone
     "{huge_png}": ("huge.png", _write_huge_png),
+    "{mesh_world}": ("mesh.world", lambda p: p.write_text(_world(
+        "<model name='statue'><static>1</static><link name='l'><collision name='c'><geometry><mesh><uri>a.dae</uri>"
+        "</mesh></geometry></collision></link></model>"))),
+    "{broken_world}": ("broken.world", lambda p: p.write_text("<sdf version='1.6'>\n<world name='w'>\n<model <\n")),
+    "{dynamic_world}": ("dynamic.world", lambda p: p.write_text(_world(
+        "<model name='crate'><link name='l'><collision name='c'><geometry><box><size>1 1 1</size></box></geometry>"
+        "</collision></link></model>"))),
+    "{include_world}": ("include.world", lambda p: p.write_text(_world("<include><uri>model://cafe</uri></include>"))),
+    "{nonsquare_yaml}": ("nonsquare.yaml", lambda p: p.write_text(
+        "image: m.pgm\nresolution: [0.05, 0.1]\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\n"
+        "free_thresh: 0.196\n")),
     "{tiff}": ("map.tiff", _write_tiff),
     "{deep_scene}": ("deep.json", lambda p: p.write_text("[" * 100_000 + "]" * 100_000)),
     "{alias_bomb}": ("bomb.yaml", _write_alias_bomb),
@@ -112,7 +137,7 @@ def test_bad_input_is_one_line_exit_2_and_leaves_nothing(case: str, tmp_path: Pa
         write(tmp_path / name)
         places[placeholder] = str(tmp_path / name)
     args = [places.get(a, a) for a in args]
-    if args[0] in ("run", "generate", "train"):
+    if args[0] in ("run", "generate", "train", "import"):
         args = [*args, "--out", str(out)]
     if args[0] == "leaderboard":
         args = [*args, "--db", str(tmp_path / "lb.sqlite")]

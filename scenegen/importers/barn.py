@@ -216,8 +216,9 @@ def _members(source: Path) -> Iterator[tuple[str, bytes]]:
                     if handle is not None:
                         yield member.name, handle.read()
     except (tarfile.TarError, OSError, EOFError) as err:
+        reason = str(err).splitlines()[0].rstrip(":")  # tarfile lists every compression it tried, one per line
         raise ImportFormatError(
-            f"cannot read BARN archive {str(source)!r} ({err}); pass the unpacked folder or BARN's .tar.xz"
+            f"cannot read BARN archive {str(source)!r} ({reason}); pass the unpacked folder or BARN's .tar.xz"
         ) from None
 
 

@@ -64,14 +64,16 @@ class _Pose:
     yaw: float = 0.0
 
     def then(self, child: _Pose) -> _Pose:
-        """``child`` (given in this pose's frame) in the parent frame; both must be flat (roll = pitch = 0)."""
+        """``child`` (given in this pose's frame) in the parent frame. Exact when every pose of the chain is flat
+        (roll = pitch = 0); roll and pitch of the result only sum magnitudes, as a flag that some pose of the chain
+        tilts (such a shape is refused)."""
         c, s = math.cos(self.yaw), math.sin(self.yaw)
         return _Pose(
             self.x + c * child.x - s * child.y,
             self.y + s * child.x + c * child.y,
             self.z + child.z,
-            child.roll,
-            child.pitch,
+            abs(self.roll) + abs(child.roll),
+            abs(self.pitch) + abs(child.pitch),
             self.yaw + child.yaw,
         )
 
