@@ -66,6 +66,7 @@ from benchmark.observations.local_map import LocalMap
 from benchmark.results import read_journal, to_frame
 from benchmark.runner import RunConfig, run
 from metrics.atomic_write import write_atomic
+from metrics.barn import barn_c_space, barn_measures
 from metrics.complexity import scene_barn_measures, scene_complexity
 from metrics.errors import ScenebenchError
 from metrics.report import build_tables, write_report
@@ -679,10 +680,31 @@ def complexity_for_run(run_dir: str | Path, robot_radius: float = ROBOT_RADIUS) 
         starts = [occ.world_to_cell(*fixed[e].start[:2]) for e in used]
         goals = [occ.world_to_cell(*fixed[e].goal) for e in used]
         values = scene_complexity(grid, inflate(grid, robot_radius, res), starts, goals, resolution=res)
-        rho = math.ceil(robot_radius / res - 1e-9)  # BARN's footprint reaches rho whole cells beyond the centre cell
-        barn = scene_barn_measures(grid, starts, goals, rho)
+        barn_file = suite.scene(scene).path / "barn.json"
+        if barn_file.exists():  # a BARN world (barn-v0): BARN's own grid and path, as BARN rates its worlds
+            barn = _barn_world_measures(barn_file)
+        else:
+            rho = math.ceil(robot_radius / res - 1e-9)  # BARN's footprint reaches rho whole cells beyond the centre
+            barn = scene_barn_measures(grid, starts, goals, rho)
         rows.append({"suite": suite.name, "scene": scene, **values, **barn})
     return pd.DataFrame(rows)
+
+
+BARN_JACKAL_RADIUS_CELLS = 2
+"""BARN's ``jackal_radius`` in its 0.15 m cells (``metrics.barn``)."""
+
+
+def _barn_world_measures(path: Path) -> dict[str, float]:
+    """BARN's five measures of a BARN world from its ``barn.json``: BARN's path on the c-space of BARN's 30 x 30 grid
+    with BARN's Jackal radius of 2 cells (``metrics.barn``)."""
+    try:
+        info = json.loads(path.read_text())
+        grid = np.array([[int(v) for v in row] for row in info["grid"]], dtype=np.uint8)
+        cells = np.asarray(info["path"], dtype=np.int64)
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise AnalysisError(f"{str(path)!r} is missing or corrupt ({err}); rebuild the suite") from None
+    values = barn_measures(barn_c_space(grid, BARN_JACKAL_RADIUS_CELLS), cells)
+    return {**{f"barn_{k}": float(v) for k, v in values.items()}, "barn_n_paths": 1.0}
 
 
 def fit_runs(

@@ -129,7 +129,7 @@ def _cmd_import_map(args: argparse.Namespace) -> int:
 def _cmd_import_barn(args: argparse.Namespace) -> int:
     from scenegen.importers.builders import build_barn_suite
 
-    out = build_barn_suite(Path(args.out), args.source)
+    out = build_barn_suite(Path(args.out), args.source, repeats=args.repeats)
     print(f"built barn-v0 in {out}")
     return 0
 
@@ -248,6 +248,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     barn = imp.add_parser("barn", help="BARN's 300 worlds -> suite barn-v0")
     barn.add_argument("source", help="BARN's folder (holding BARN/world_N.world, path_N.npy) or its .tar.xz")
     barn.add_argument("--out", required=True, help="suite folder to write")
+    barn.add_argument("--repeats", type=int, default=1,
+                      help="runs per world: BARN's start, then repeats from seeded jittered starts (default 1)")
     barn.set_defaults(func=_cmd_import_barn)
 
     scene = sub.add_parser("scene", help="inspect scenes").add_subparsers(dest="scene_cmd", required=True)

@@ -7,6 +7,7 @@ least ``robot_radius + margin`` metres of clearance, at least ``min_distance`` m
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -18,7 +19,8 @@ from scenegen.navigability import ROBOT_RADIUS, clearance_m, inflate, navigabili
 from scenegen.raster import DEFAULT_RESOLUTION, pixel_centers
 
 __all__ = [
-    "EPISODES_FORMAT_VERSION", "Episode", "check_episodes", "episodes_from_json", "episodes_to_json", "sample_episodes",
+    "EPISODES_FORMAT_VERSION", "Episode", "check_episodes", "episodes_from_json", "episodes_to_json", "repeat_episodes",
+    "sample_episodes",
 ]  # fmt: skip
 
 EPISODES_FORMAT_VERSION = 1
@@ -32,11 +34,13 @@ class Episode:
         index: Episode number within its scene, from 0.
         start: (x, y, yaw) of the robot at reset: m, m, rad.
         goal: (x, y) of the goal, m.
+        repeat_of: For a repeat of another episode of the scene (:func:`repeat_episodes`), that episode's index.
     """
 
     index: int
     start: tuple[float, float, float]
     goal: tuple[float, float]
+    repeat_of: int | None = None
 
     @property
     def distance_m(self) -> float:
@@ -141,6 +145,52 @@ def check_episodes(
     return out
 
 
+def repeat_episodes(
+    grid: np.ndarray,
+    episodes: Sequence[Episode],
+    repeats: int,
+    rng: np.random.Generator,
+    *,
+    height_m: float | None = None,
+    resolution: float = DEFAULT_RESOLUTION,
+    robot_radius: float = ROBOT_RADIUS,
+    margin: float = 0.05,
+    jitter_m: float = 0.05,
+    jitter_yaw: float = 0.1,
+    max_tries: int = 100,
+) -> list[Episode]:
+    """Each episode followed by ``repeats - 1`` perturbed copies, so that repeats are not bit-identical runs.
+
+    Copy k of episode e keeps the goal and moves the start by (dx, dy) ~ uniform in the disc of radius ``jitter_m``
+    m and the yaw by uniform(-``jitter_yaw``, ``jitter_yaw``) rad, drawn from ``rng`` in (e, k) order; a draw whose
+    start lacks ``robot_radius + margin`` clearance is redrawn. Each run of an episode also gets its own seed (the
+    runner's episode seed), which drives the LiDAR's noise where the sensor has any.
+
+    Raises:
+        SuiteError: ``repeats < 1``, or no clear jittered start in ``max_tries`` draws.
+    """
+    if not (isinstance(repeats, int) and repeats >= 1):
+        raise SuiteError(f"repeats {repeats!r} must be an integer >= 1 (1: each episode once)")
+    height_m = grid.shape[0] * resolution if height_m is None else height_m
+    clearance = clearance_m(grid, resolution)
+    out: list[Episode] = []
+    for e in episodes:
+        out.append(Episode(len(out), e.start, e.goal))
+        first = out[-1].index
+        for _ in range(repeats - 1):
+            for _ in range(max_tries):
+                radius, angle = jitter_m * math.sqrt(rng.uniform()), rng.uniform(-math.pi, math.pi)
+                x, y = e.start[0] + radius * math.cos(angle), e.start[1] + radius * math.sin(angle)
+                yaw = math.remainder(e.start[2] + rng.uniform(-jitter_yaw, jitter_yaw), 2 * math.pi)
+                r, c = int((height_m - y) / resolution), int(x / resolution)
+                if 0 <= r < grid.shape[0] and 0 <= c < grid.shape[1] and clearance[r, c] >= robot_radius + margin:
+                    out.append(Episode(len(out), (x, y, yaw), e.goal, first))
+                    break
+            else:
+                raise SuiteError(f"episode {e.index}: no jittered start with clearance in {max_tries} draws")
+    return out
+
+
 def episodes_to_json(episodes: Sequence[Episode], scene_id: str, scene_hash: str, params: dict) -> str:
     """Byte-stable JSON of a scene's episodes with the sampling parameters and the scene's hash."""
     data = {
@@ -148,7 +198,11 @@ def episodes_to_json(episodes: Sequence[Episode], scene_id: str, scene_hash: str
         "scene": scene_id,
         "scene_hash": scene_hash,
         "params": params,
-        "episodes": [{"index": e.index, "start": list(e.start), "goal": list(e.goal)} for e in episodes],
+        "episodes": [
+            {"index": e.index, "start": list(e.start), "goal": list(e.goal)}
+            | ({} if e.repeat_of is None else {"repeat_of": e.repeat_of})
+            for e in episodes
+        ],
     }
     return json.dumps(data, sort_keys=True, separators=(",", ":")) + "\n"
 
@@ -158,7 +212,12 @@ def episodes_from_json(text: str, source: str = "episodes.json") -> tuple[dict, 
     try:
         data = json.loads(text)
         episodes = [
-            Episode(int(e["index"]), tuple(float(v) for v in e["start"]), tuple(float(v) for v in e["goal"]))
+            Episode(
+                int(e["index"]),
+                tuple(float(v) for v in e["start"]),
+                tuple(float(v) for v in e["goal"]),
+                None if e.get("repeat_of") is None else int(e["repeat_of"]),
+            )
             for e in data["episodes"]
         ]
     except (json.JSONDecodeError, KeyError, TypeError, ValueError, RecursionError) as err:

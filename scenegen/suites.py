@@ -31,7 +31,14 @@ import numpy as np
 from tqdm import tqdm
 
 from metrics.registry import Registry
-from scenegen.episodes import Episode, check_episodes, episodes_from_json, episodes_to_json, sample_episodes
+from scenegen.episodes import (
+    Episode,
+    check_episodes,
+    episodes_from_json,
+    episodes_to_json,
+    repeat_episodes,
+    sample_episodes,
+)
 from scenegen.errors import ScenegenError, SuiteError
 from scenegen.export import export_scene, load_scene
 from scenegen.families import generate_scene, get_family
@@ -255,6 +262,7 @@ def write_scene_with_episodes(
     robot_radius: float = ROBOT_RADIUS,
     resolution: float = DEFAULT_RESOLUTION,
     fixed: Sequence[Episode] | None = None,
+    repeats: int = 1,
 ) -> list[Episode]:
     """Exports ``scene`` into ``out`` with its map at ``resolution`` m/px and writes its episodes: ``fixed`` ones
     (validated on that map, :func:`scenegen.episodes.check_episodes`) or ``count`` drawn from
@@ -265,6 +273,11 @@ def write_scene_with_episodes(
         episodes = check_episodes(occupancy.grid, fixed, scene.id, height_m=scene.height_m,
                                   resolution=occupancy.resolution, robot_radius=robot_radius, margin=0.05)  # fmt: skip
         params: dict[str, Any] = {"robot_radius": robot_radius, "margin": 0.05, "fixed": True}
+        if repeats > 1:  # repeats of the start/goal pairs, with jittered starts drawn from their own stream
+            episodes = repeat_episodes(occupancy.grid, episodes, repeats, np.random.default_rng([*rng_seed, 2]),
+                                       height_m=scene.height_m, resolution=occupancy.resolution,
+                                       robot_radius=robot_radius)  # fmt: skip
+            params.update(repeats=repeats, jitter_m=0.05, jitter_yaw=0.1, rng=[*rng_seed, 2])
     else:
         params = {"robot_radius": robot_radius, "margin": 0.05, "min_distance": 1.0, "rng": list(rng_seed)}
         episodes = sample_episodes(
@@ -308,6 +321,7 @@ def write_suite(
     protocol: Protocol | None = None,
     splits: Mapping[str, str] | None = None,
     extras: Mapping[str, Mapping[str, Any]] | None = None,
+    repeats: int = 1,
     progress: bool = False,
 ) -> Path:
     """Writes a suite of your own scenes (hand-built, generated, imported) that :func:`load_suite` opens.
@@ -328,6 +342,9 @@ def write_suite(
         protocol: The suite's episode protocol (default DESIGN.md's).
         splits: Split name per scene id (``suite.split(NAME)`` then selects them).
         extras: Extra JSON files per scene id, ``{scene_id: {file_name: data}}`` (BARN's ``barn.json``).
+        repeats: Runs of each fixed start/goal pair: copies 2..N start from a seeded jitter of the start (0.05 m,
+            0.1 rad; :func:`scenegen.episodes.repeat_episodes`, drawn from ``default_rng([seed, i, 1, 2])``), so
+            repeats are not bit-identical; each copy is an episode of its own with ``repeat_of`` set.
         progress: Show a progress bar.
 
     Returns:
@@ -341,6 +358,8 @@ def write_suite(
     ids = [sc.id for sc in scenes]
     if len(set(ids)) != len(ids) or not scenes:
         raise SuiteError(f"suite {name!r} needs at least one scene and unique scene ids, got {ids[:20]}")
+    if repeats != 1 and episodes is None:
+        raise SuiteError("repeats= repeats fixed episodes; give episodes= (drawn episodes are all different already)")
     if episodes is not None and (missing := [i for i in ids if i not in episodes]):
         raise SuiteError(f"episodes= gives no episodes for scene(s) {missing[:10]}; give every scene its episodes")
     splits = dict(splits or {})
@@ -350,7 +369,7 @@ def write_suite(
     spec = SuiteSpec(
         name,
         description or f"custom suite of {len(scenes)} scenes",
-        episodes_per_scene if episodes is None else max(len(episodes[i]) for i in ids),
+        episodes_per_scene if episodes is None else repeats * max(len(episodes[i]) for i in ids),
         specs,
         splits={k: [i for i in ids if splits.get(i) == k] for k in split_names},
         robot_radius=robot_radius,
@@ -362,7 +381,8 @@ def write_suite(
         res = resolution[scene.id] if isinstance(resolution, Mapping) else resolution
         fixed = None if episodes is None else [_episode(e, k) for k, e in enumerate(episodes[scene.id])]
         try:
-            write_scene_with_episodes(scene, scene_out, episodes_per_scene, [seed, i, 1], robot_radius, res, fixed)
+            write_scene_with_episodes(scene, scene_out, episodes_per_scene, [seed, i, 1], robot_radius, res, fixed,
+                                      repeats)  # fmt: skip
             for file_name, data in (extras or {}).get(scene.id, {}).items():
                 (scene_out / file_name).write_text(json.dumps(data, sort_keys=True, separators=(",", ":")) + "\n")
         except OSError as err:

@@ -32,8 +32,10 @@ REAL_MAPS = ("tb3_world", "tb3_sandbox", "depot")
 """The maps of ``real-maps-v0``: TurtleBot3's world, nav2's sandbox and depot (``data/maps/README.md``)."""
 
 
-def build_barn_suite(out: Path, source: str | None = None) -> Path:
-    """Imports BARN's 300 worlds from ``source`` (folder or ``.tar.xz``) as suite ``barn-v0`` in ``out``."""
+def build_barn_suite(out: Path, source: str | None = None, repeats: int = 1) -> Path:
+    """Imports BARN's 300 worlds from ``source`` (folder or ``.tar.xz``) as suite ``barn-v0`` in ``out``; with
+    ``repeats`` N, each world holds BARN's episode and N - 1 repeats from jittered starts (the challenge ran
+    several trials per world)."""
     worlds = read_barn(source if source is not None else DATA_DIR / "barn" / "barn300.tar.xz")
     ids = [w.imported.scene.id for w in worlds]
     return write_suite(
@@ -50,6 +52,7 @@ def build_barn_suite(out: Path, source: str | None = None) -> Path:
         protocol=BARN_PROTOCOL,
         splits={i: w.split for i, w in zip(ids, worlds, strict=True)},
         extras={i: {"barn.json": barn_info(w)} for i, w in zip(ids, worlds, strict=True)},
+        repeats=repeats,
         progress=True,
     )
 

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -90,3 +91,28 @@ def test_load_suite_refuses_files_that_do_not_match_the_recorded_hashes(tmp_path
         (scene_dir / "scene.json").write_text(json.dumps(data))
     with pytest.raises(SuiteError, match=f"{'episodes' if edit == 'episodes' else 'scene'} of scene room"):
         load_suite(folder)
+
+
+def test_repeats_start_from_seeded_jitters_and_keep_the_goal(tmp_path: Path) -> None:
+    given = [((1.0, 1.0, 0.5), (3.0, 1.0)), ((1.0, 5.0, -1.0), (1.0, 3.0))]
+    write_suite(tmp_path / "a", "mine", [walled_scene()], episodes={"room": given}, repeats=3)
+    write_suite(tmp_path / "b", "mine", [walled_scene()], episodes={"room": given}, repeats=3)
+    got = load_suite(tmp_path / "a").scene("room").episodes()
+    assert len(got) == 6 and [e.index for e in got] == list(range(6))
+    assert [e.repeat_of for e in got] == [None, 0, 0, None, 3, 3]
+    for e in got:
+        original = got[e.repeat_of] if e.repeat_of is not None else e
+        assert e.goal == original.goal
+        moved = math.dist(e.start[:2], original.start[:2])
+        turned = abs(math.remainder(e.start[2] - original.start[2], 2 * math.pi))
+        assert moved <= 0.05 + 1e-12 and turned <= 0.1 + 1e-12
+        if e.repeat_of is not None:
+            assert e.start != original.start  # not a bit-identical copy
+    assert len({e.start for e in got}) == 6
+    files = [(tmp_path / d / "scenes" / "room" / "episodes.json").read_bytes() for d in ("a", "b")]
+    assert files[0] == files[1]  # same seed, same bytes
+
+
+def test_repeats_need_fixed_episodes(tmp_path: Path) -> None:
+    with pytest.raises(SuiteError, match="repeats"):
+        write_suite(tmp_path / "s", "mine", [walled_scene()], repeats=2)
