@@ -16,6 +16,7 @@ from benchmark.agents import cli as agents_cli
 from leaderboard import cli as leaderboard_cli
 from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli
+from scenegen.importers import cli as importers_cli
 
 __all__ = ["build_parser", "main"]
 
@@ -40,6 +41,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--db", default=None, help="leaderboard database (default: the user's embedded one)")
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
+    importers_cli.register(sub)
     similarity = scenegen_cli.register_similarity(sub)
     benchmark_cli.register_similarity_run(similarity)
     benchmark_cli.register_ss_train(similarity)

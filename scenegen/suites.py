@@ -8,13 +8,19 @@ materialised under ``data/suites/NAME/``::
     scenes/<id>/map.png, map.yaml  its occupancy map (ROS map_server)
     scenes/<id>/scene.urdf         its PyBullet model (+ meshes/ for polygons)
     scenes/<id>/episodes.json      its fixed episodes (scenegen.episodes)
+    scenes/<id>/barn.json          BARN's grid, path and path length (barn-v0 only)
+
+``suite.json`` also holds the suite's protocol (:mod:`scenegen.protocol`) when it is not DESIGN.md's default, and
+:func:`load_suite` checks every scene and episodes file against the hashes it records. Suites imported from others'
+data (``barn-v0``, ``real-maps-v0``) are declared with a builder (:mod:`scenegen.importers.builders`) instead of
+scene specs.
 
 Published suites never change for a given ``-vN`` (procgen's rule); a test rebuilds a sample and compares bytes.
 Episodes of a scene are drawn from ``numpy.random.default_rng([seed, 1])``, a stream independent of the
 scene's own ``default_rng(seed)``.
 
-Why one module of ~450 lines: declaring, building and loading a suite share the folder layout and
-``suite.json`` fields above, and the tests that rebuild a suite byte for byte read them together.
+Why one module of ~600 lines: declaring, building, writing and loading a suite (and checking its hashes) share the
+folder layout and ``suite.json`` fields above, and the tests that rebuild a suite byte for byte read them together.
 """
 
 from __future__ import annotations
