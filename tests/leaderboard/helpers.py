@@ -28,10 +28,6 @@ def make_policy():
 
 HOSTILE_ACT = {
     "socket": "import socket\n        socket.create_connection(('192.0.2.1', 80), timeout=2)",
-    "fork": (
-        "import os, time\n        for _ in range(500):\n            if os.fork() == 0:\n"
-        "                time.sleep(20)\n                os._exit(0)"
-    ),
     "memory": "blob = bytearray(10 * 2**30)\n        blob[-1] = 1",
     "sleep": "import time\n        time.sleep(3600)",
 }
@@ -42,7 +38,19 @@ def manifest(name: str) -> str:
             'policy = "agent:make_policy"\nobservation = "scan"\n')  # fmt: skip
 
 
+# Hostile code run as the policy loads (the sandbox's limits hold from its start): a fork bomb in ``act`` can take
+# longer than the 1 s step deadline to reach the process limit on a busy machine, and then fails as a timeout.
+HOSTILE_LOAD = {
+    "fork": (
+        "import os, time\n    for _ in range(500):\n        if os.fork() == 0:\n"
+        "            time.sleep(20)\n            os._exit(0)"
+    ),
+}
+
+
 def hostile_agent(kind: str, db_path: str = "") -> str:
+    if kind in HOSTILE_LOAD:
+        return GOOD_AGENT.replace("def make_policy():\n", f"def make_policy():\n    {HOSTILE_LOAD[kind]}\n")
     if kind == "readdb":
         return GOOD_AGENT.replace(
             "def make_policy():\n", f"def make_policy():\n    open({db_path!r}, 'rb').read(100)\n"
