@@ -22,4 +22,5 @@ __all__ = sorted(_API)
 __getattr__, __dir__ = lazy_exports(__name__, _API)
 
 if "scenebench/Nav-v0" not in gymnasium.registry:
-    gymnasium.register(id="scenebench/Nav-v0", entry_point="benchmark.env:NavEnv")
+    # 2,000 steps = DESIGN.md's 200 s at 0.1 s per step; the env also truncates at its own protocol's time limit.
+    gymnasium.register(id="scenebench/Nav-v0", entry_point="benchmark.env:NavEnv", max_episode_steps=2000)

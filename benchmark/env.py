@@ -11,10 +11,17 @@ Episodes end (DESIGN.md section 5) in ``success`` (d < 0.25 m) or ``collision`` 
 (truncated) after ``time_limit_s`` of simulated time (default 200 s) or ``max_steps`` steps; training uses the
 paper's T_max (10,000 steps for DQN, 2,000 for TD3) through ``max_steps``.
 
-Actions: ``action="dqn"`` is ``Discrete(3)``: v = 0.15 m/s and w = -1, 0, +1 rad/s for actions 0, 1, 2.
-``action="td3"`` is ``Box([0, -w_max], [v_max, w_max])`` of the robot preset (the paper's robot: [0, 0.25] m/s x
+Actions are named by type, with the paper's algorithm names as aliases: ``action="discrete-3"`` (alias ``dqn``) is
+``Discrete(3)``: v = 0.15 m/s and w = -1, 0, +1 rad/s for actions 0, 1, 2. ``action="continuous"`` (alias ``td3``)
+is ``Box([0, -w_max], [v_max, w_max])`` of the robot preset (the paper's robot: [0, 0.25] m/s x
 [-1, 1] rad/s); values outside it are clipped to it (the documented behaviour RL libraries expect from
 exploration noise), NaN or a wrong shape is an ActionError. DQN's three actions are the paper's for every preset.
+
+For RL libraries (Stable-Baselines3, Gymnasium's wrappers): ``info`` never holds the key ``episode``, which by
+convention carries the episode statistics that ``RecordEpisodeStatistics`` and SB3's ``Monitor`` add; the fixed
+episode's number is ``info["episode_index"]`` and the outcome ``info["outcome"]``. ``image_dtype="uint8"`` gives image
+observations (channel-first boxes such as ``local_map``'s (3, H, W)) as uint8 in {0, 255}, what SB3's
+``CnnPolicy`` expects; the default is float32 in [0, 1].
 """
 
 from __future__ import annotations
@@ -41,7 +48,7 @@ from benchmark.world import World
 from scenegen.episodes import Episode, sample_episodes
 from scenegen.suites import load_suite
 
-__all__ = ["DQN_ACTIONS", "REWARDS", "NavEnv", "RewardConfig", "goal_in_agent_frame"]
+__all__ = ["ACTION_TYPES", "DQN_ACTIONS", "REWARDS", "NavEnv", "RewardConfig", "goal_in_agent_frame"]
 
 DQN_ACTIONS: tuple[tuple[float, float], ...] = ((0.15, -1.0), (0.15, 0.0), (0.15, 1.0))
 """(v m/s, w rad/s) of the DQN agent's three discrete actions (Sec. IV-A)."""
@@ -50,6 +57,8 @@ TD3_HIGH = np.array([0.25, 1.0], dtype=np.float32)
 """The paper's TD3 action box (Sec. IV-A); other robot presets use [0, v_max] x [-w_max, w_max]."""
 GOAL_TOLERANCE = 0.25
 """Success radius, m (Eq. 8, DESIGN.md section 5)."""
+ACTION_TYPES = {"discrete-3": "dqn", "continuous": "td3", "dqn": "dqn", "td3": "td3"}
+"""Action ids by type and their aliases, the paper's algorithm names (-> the internal kind)."""
 
 
 @dataclass(frozen=True)
@@ -101,7 +110,7 @@ class NavEnv(gymnasium.Env):
         suite: Suite name or folder (``paper12-v0``).
         scene: Scene id within the suite (``a``).
         observation: Observation name (see :mod:`benchmark.observations`), e.g. ``local_map``.
-        action: ``dqn`` (3 discrete actions) or ``td3`` (continuous).
+        action: ``discrete-3`` (alias ``dqn``: 3 discrete actions) or ``continuous`` (alias ``td3``).
         lidar: LiDAR settings (a LidarConfig or a mapping of its fields).
         robot: Robot preset name (default: the suite protocol's, ``paper`` for DESIGN.md's suites).
         observation_settings: Keyword settings of the observation.
@@ -117,6 +126,8 @@ class NavEnv(gymnasium.Env):
         suite_root: Parent folder of named suites (default the shipped ``data/suites``).
         render_mode: ``rgb_array`` or None.
         seed: Seed of the world's sensor-noise generator.
+        image_dtype: ``float32`` (default, values in [0, 1]) or ``uint8`` (values in {0, 255}, for SB3's
+            ``CnnPolicy``) for image observations (3-D boxes); other observations are unchanged.
     """
 
     metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -126,7 +137,7 @@ class NavEnv(gymnasium.Env):
         suite: str | os.PathLike[str] = "paper12-v0",
         scene: str = "a",
         observation: str = "local_map",
-        action: Literal["dqn", "td3"] = "dqn",
+        action: Literal["discrete-3", "continuous", "dqn", "td3"] = "dqn",
         lidar: LidarConfig | Mapping[str, Any] | None = None,
         robot: str | None = None,
         observation_settings: Mapping[str, Any] | None = None,
@@ -141,9 +152,15 @@ class NavEnv(gymnasium.Env):
         suite_root: str | os.PathLike[str] | None = None,
         render_mode: str | None = None,
         seed: int | None = None,
+        image_dtype: Literal["float32", "uint8"] = "float32",
     ) -> None:
-        if action not in REWARDS:
-            raise ActionError(f"action {action!r} is unknown; use 'dqn' (discrete) or 'td3' (continuous)")
+        if action not in ACTION_TYPES:
+            raise ActionError(
+                f"action {action!r} is unknown; use 'discrete-3' (alias 'dqn') or 'continuous' (alias 'td3')"
+            )
+        action = ACTION_TYPES[action]  # type: ignore[assignment]
+        if image_dtype not in ("float32", "uint8"):
+            raise WorldError(f"image_dtype {image_dtype!r} must be 'float32' or 'uint8'")
         if render_mode not in (None, "rgb_array"):
             raise WorldError(f"render_mode {render_mode!r} is not supported; use 'rgb_array' or None")
         lidar_cfg = lidar if isinstance(lidar, LidarConfig) else LidarConfig.from_mapping(lidar)
@@ -163,6 +180,13 @@ class NavEnv(gymnasium.Env):
         )
         self.observation_builder = get_observation(observation, **dict(observation_settings or {}))
         self.observation_space = self.observation_builder.space()
+        self._to_uint8 = (
+            image_dtype == "uint8"
+            and isinstance(self.observation_space, gymnasium.spaces.Box)
+            and len(self.observation_space.shape) == 3
+        )
+        if self._to_uint8:
+            self.observation_space = gymnasium.spaces.Box(0, 255, self.observation_space.shape, dtype=np.uint8)
         if action == "dqn":
             self.action_space = gymnasium.spaces.Discrete(len(DQN_ACTIONS))
         else:
@@ -352,7 +376,10 @@ class NavEnv(gymnasium.Env):
         )
 
     def _observe(self, ranges: np.ndarray) -> Any:
-        return self.observation_builder(self._frame(ranges))
+        obs = self.observation_builder(self._frame(ranges))
+        if self._to_uint8:
+            return np.rint(np.asarray(obs) * 255.0).astype(np.uint8)
+        return obs
 
     def _info(self, outcome: str, terms: dict[str, float]) -> dict[str, Any]:
         assert self._episode is not None
@@ -363,7 +390,7 @@ class NavEnv(gymnasium.Env):
             "pose": self.world.pose,
             "time": self.world.time,
             "steps": self._steps,
-            "episode": self._episode.index,
+            "episode_index": self._episode.index,
             "goal": self._episode.goal,
         }
 
@@ -398,6 +425,8 @@ class NavEnv(gymnasium.Env):
         every = self.log_map_every
         with_map = every > 0 and self._steps % every == 0 and isinstance(obs, np.ndarray) and obs.ndim == 3
         local_map = obs if with_map else None
+        if local_map is not None and self._to_uint8:  # logs keep the observation's float form
+            local_map = local_map.astype(np.float32) / 255.0
         self._logger.log_step(self.world.time, self.world.pose, ranges, command, local_map)
 
     def _close_logger(self) -> None:

@@ -45,7 +45,7 @@ def test_fixed_episode_starts_at_the_suite_pose(env_a: NavEnv) -> None:
     episode = env_a.fixed_episodes[7]
     _, info = env_a.reset(options={"episode": 7})
     assert env_a.world.pose == pytest.approx(episode.start)
-    assert info["goal"] == episode.goal and info["episode"] == 7
+    assert info["goal"] == episode.goal and info["episode_index"] == 7 and "episode" not in info
 
 
 def test_random_episodes_follow_the_seed(env_a: NavEnv) -> None:
