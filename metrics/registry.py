@@ -83,6 +83,7 @@ class Registry(Generic[T]):
         self._error = error
         self._entries: dict[str, RegistryEntry[T]] = {}
         self._aliases: dict[str, str] = {}  # deprecated id -> the id that replaced it
+        self._synonyms: dict[str, str] = {}  # a word users type -> the id it means (messages only)
 
     def register(self, entry_id: str, value: T, *, tags: Iterable[str] = (), description: str = "") -> T:
         """Registers ``value`` as ``entry_id`` and returns it.
@@ -109,6 +110,17 @@ class Registry(Generic[T]):
             raise ValueError(f"{self.kind} {old_id!r} is a registered id, not an alias")
         self._aliases[old_id] = new_id
 
+    def synonym(self, word: str, entry_id: str) -> None:
+        """Makes an unknown ``word`` suggest ``entry_id`` ("lidar" -> the scan observation) where spelling alone would
+        suggest something unrelated; ``word`` still does not resolve (an id means one thing).
+
+        Raises:
+            ValueError: ``entry_id`` is not registered.
+        """
+        if entry_id not in self._entries:
+            raise ValueError(f"cannot suggest {entry_id!r} for {word!r}: {self.kind} {entry_id!r} is not registered")
+        self._synonyms[word] = entry_id
+
     def resolve(self, name: str) -> str:
         """The registered id that ``name`` means: itself, the newest version of a bare name, or the replacement of a
         deprecated id (with a ``DeprecationWarning``).
@@ -130,7 +142,10 @@ class Registry(Generic[T]):
     def unknown_message(self, name: object) -> str:
         """The message for an unknown ``name``: the nearest id or name, if any is close, and the registered ids."""
         candidates = [*self._entries, *self.names()]
-        near = difflib.get_close_matches(str(name), candidates, n=1, cutoff=0.4)
+        if str(name) in self._synonyms:
+            near = [self._synonyms[str(name)]]
+        else:
+            near = difflib.get_close_matches(str(name), candidates, n=1, cutoff=0.4)
         hint = f"; did you mean {near[0]!r}?" if near else ""
         return f"unknown {self.kind} {name!r}{hint} (registered: {', '.join(self.ids()) or 'none'})"
 

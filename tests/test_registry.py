@@ -106,3 +106,14 @@ def test_bare_names_and_versioned_ids_build_the_same_things() -> None:
 def test_protocol_ids_renamed_to_the_grammar_still_resolve_with_a_warning(old: str, new: str) -> None:
     with pytest.warns(DeprecationWarning, match=new):
         assert get_protocol(old).name == new
+
+
+def test_a_synonym_suggests_what_the_word_means_not_what_it_is_spelled_like() -> None:
+    from benchmark.observations import OBSERVATIONS
+
+    with pytest.raises(ObservationError, match="did you mean 'scan-v0'"):  # spelling alone suggested 'ipaprec'
+        OBSERVATIONS.resolve("lidar")
+    with pytest.raises(ObservationError, match="did you mean 'local_map-v0'"):
+        OBSERVATIONS.resolve("image")
+    with pytest.raises(ValueError, match="not registered"):
+        OBSERVATIONS.synonym("radar", "radar-v0")

@@ -53,6 +53,10 @@ means its newest version). Bump an observation's version whenever its arrays cha
 for _cls in (LocalMap, Dense, Sparse, Minpool, IpaPRec, GoalVector, VelocityVector, LocalMapVa, LocalMapOpVgVa,
              LocalMapOVg, Scan):  # fmt: skip
     OBSERVATIONS.register(f"{_cls.__dataclass_fields__['name'].default}-v0", _cls)
+# Words people type for an observation whose spelling is near an unrelated one ("lidar" reads like "ipaprec").
+for _word, _id in (("lidar", "scan-v0"), ("laser", "scan-v0"), ("laserscan", "scan-v0"), ("ranges", "scan-v0"),
+                   ("map", "local_map-v0"), ("image", "local_map-v0"), ("costmap", "local_map-v0")):  # fmt: skip
+    OBSERVATIONS.synonym(_word, _id)
 
 
 def observation_names() -> tuple[str, ...]:
