@@ -557,7 +557,8 @@ def load_suite(name_or_path: str | os.PathLike[str], root: str | os.PathLike[str
 
 
 def _verify_hashes(suite: Suite, info_path: Path) -> None:
-    """Checks every scene's ``content_hash`` and episodes file against the hashes ``suite.json`` records.
+    """Checks the ``content_hash`` and episodes file of every scene folder present against the hashes ``suite.json``
+    records.
 
     The scene's own file checks its content against its ``content_hash`` when it is read, so together an edit of
     a scene or of its episodes anywhere is caught.
@@ -566,6 +567,8 @@ def _verify_hashes(suite: Suite, info_path: Path) -> None:
     if not isinstance(hashes, dict) or set(hashes) != {s.id for s in suite.scenes}:
         raise SuiteError(f"{str(info_path)!r} records no hashes for its scenes; rebuild the suite")
     for s in suite.scenes:
+        if not s.path.is_dir():
+            continue  # a suite copied in part (only the scenes a run needs): its missing scenes fail when read
         recorded = hashes[s.id]
         try:
             episodes = hashlib.sha256((s.path / "episodes.json").read_bytes()).hexdigest()[:16]
