@@ -105,7 +105,7 @@ def occupancy_scene(
         )
     res = float(occupancy.resolution)
     rows, cols = grid.shape
-    height_m = rows * res
+    height_m = round(rows * res, 9)  # 307 x 0.05 is 15.350000000000001 in floating point
     obstacles = tuple(
         Obstacle.box(
             ((c0 + c1) * res / 2, height_m - (r0 + r1) * res / 2),
@@ -115,7 +115,8 @@ def occupancy_scene(
         for r0, c0, r1, c1 in rects
     )
     params = {"source": source, "world_origin": [ox, oy], "resolution": res, "unknown_as": unknown_as}
-    scene = Scene(scene_id, obstacles, width_m=cols * res, height_m=height_m, family="imported", params=params)
+    scene = Scene(scene_id, obstacles, width_m=round(cols * res, 9), height_m=height_m, family="imported",
+                  params=params)  # fmt: skip
     return ImportedWorld(scene, (ox, oy), source)
 
 
