@@ -45,6 +45,7 @@ from benchmark.worker import (
 )
 from metrics.atomic_write import write_atomic
 from metrics.errors import ScenebenchError
+from scenegen.protocol import DEFAULT_PROTOCOL, Protocol
 from scenegen.suites import load_suite
 
 __all__ = ["CLEARANCE_CAP_M", "EpisodeTask", "RunConfig", "RunError", "run", "run_episode"]
@@ -105,17 +106,37 @@ class RunConfig:
     suite_root: str | None = None
     log_map_every: int = 1
 
-    def identity(self) -> dict[str, Any]:
-        """The fields that must match for ``resume`` (the rest may change between attempts)."""
+    def identity(self, protocol: Protocol) -> dict[str, Any]:
+        """The fields that must match for ``resume`` (the rest may change between attempts), with the protocol in
+        force (the suite's, with this config's overrides), so that leaving an option at the suite's value and
+        giving that value are the same run."""
         return {
             "suite": str(self.suite),
             "policy": self.policy,
             "policy_kwargs": dict(self.policy_kwargs),
             "seed": self.seed,
-            "time_limit_s": self.time_limit_s,
-            "success_radius_m": self.success_radius_m,
-            "robot": self.robot,
+            "time_limit_s": protocol.time_limit_s,
+            "success_radius_m": protocol.success_radius_m,
+            "robot": protocol.robot,
         }
+
+
+# Runs written before protocols were stored have no such keys in their identity: they ran DESIGN.md's protocol.
+_IDENTITY_BEFORE_PROTOCOLS = {"success_radius_m": DEFAULT_PROTOCOL.success_radius_m, "robot": DEFAULT_PROTOCOL.robot}
+
+
+def run_protocol(cfg: RunConfig, suite: Any) -> Protocol:
+    """The protocol a run uses: the suite's, with the config's overrides.
+
+    Raises:
+        RunError: an override out of range (named).
+    """
+    try:
+        return suite.protocol.override(
+            time_limit_s=cfg.time_limit_s, success_radius_m=cfg.success_radius_m, robot=cfg.robot
+        )
+    except ScenebenchError as err:
+        raise RunError(f"protocol override: {err}") from None
 
 
 def episode_seed(base: int, scene: str, episode: int) -> int:
@@ -136,12 +157,7 @@ def _barn_reference(scene_path: Path) -> tuple[float, float]:
 def plan(cfg: RunConfig) -> tuple[Any, list[EpisodeTask]]:
     """The suite and every task of the run, in (scene, episode) order."""
     suite = load_suite(cfg.suite, cfg.suite_root)
-    try:
-        protocol = suite.protocol.override(
-            time_limit_s=cfg.time_limit_s, success_radius_m=cfg.success_radius_m, robot=cfg.robot
-        )
-    except ScenebenchError as err:
-        raise RunError(f"protocol override: {err}") from None
+    protocol = run_protocol(cfg, suite)
     ids = [s.id for s in suite.scenes]
     scenes = list(cfg.scenes) if cfg.scenes else ids
     unknown = [s for s in scenes if s not in ids]
@@ -176,7 +192,7 @@ def _write_manifest(cfg: RunConfig, suite: Any, tasks: list[EpisodeTask], status
     manifest = {
         "format_version": MANIFEST_VERSION,
         "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in dataclasses.asdict(cfg).items()},
-        "identity": cfg.identity(),
+        "identity": cfg.identity(run_protocol(cfg, suite)),
         "package_version": package_version(),
         "git_commit": _git_commit(),
         "suite": {"name": suite.name, "path": str(suite.path), "hash": suite.suite_hash},
@@ -202,8 +218,9 @@ def _check_resume(cfg: RunConfig, suite: Any) -> None:
         raise RunError(f"{path} is corrupt; move the folder away or fix the file") from None
     if old.get("suite", {}).get("hash") != suite.suite_hash:
         raise RunError(f"{cfg.out} was run on suite hash {old.get('suite', {}).get('hash')}, not {suite.suite_hash}")
-    mismatch = {k: (old.get("identity", {}).get(k), v) for k, v in json.loads(json.dumps(cfg.identity())).items()
-                if old.get("identity", {}).get(k) != v}  # fmt: skip
+    before = {**_IDENTITY_BEFORE_PROTOCOLS, **old.get("identity", {})}
+    now = json.loads(json.dumps(cfg.identity(run_protocol(cfg, suite))))
+    mismatch = {k: (before.get(k), v) for k, v in now.items() if before.get(k) != v}
     if mismatch:
         raise RunError(f"cannot resume {cfg.out}: settings differ from the first attempt (old, new): {mismatch}")
 

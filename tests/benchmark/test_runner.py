@@ -192,6 +192,27 @@ def test_resume_refuses_other_settings(room_suite: Path, tmp_path: Path) -> None
         )
 
 
+def test_resume_compares_the_protocol_in_force_and_accepts_runs_from_before_protocols(
+    room_suite: Path, tmp_path: Path
+) -> None:
+    def attempt(**kw) -> None:
+        kw = {"episodes": 2, **kw}
+        run(RunConfig(suite=str(room_suite), policy=POLICY, out=tmp_path, scenes=("room",), mcap=False, **kw),
+            progress=False)  # fmt: skip
+
+    attempt(episodes=1)
+    attempt(time_limit_s=200.0, robot="paper", resume=True)  # the suite's own values: the same run
+    with pytest.raises(RunError, match="success_radius_m"):
+        attempt(success_radius_m=1.0, resume=True)
+    # A manifest written before protocols were stored: no success radius or robot, the time limit given as 200 s.
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    for key in ("success_radius_m", "robot"):
+        del manifest["identity"][key]
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
+    attempt(resume=True)
+    assert len(read_journal(tmp_path)) == 2
+
+
 def test_summary_reports_success_rate_with_wilson_interval(room_suite: Path, tmp_path: Path, capsys) -> None:
     run(RunConfig(suite=str(room_suite), policy=POLICY, out=tmp_path, time_limit_s=30.0, mcap=False), progress=False)
     capsys.readouterr()
