@@ -55,8 +55,6 @@ DQN_ACTIONS: tuple[tuple[float, float], ...] = ((0.15, -1.0), (0.15, 0.0), (0.15
 TD3_LOW = np.array([0.0, -1.0], dtype=np.float32)
 TD3_HIGH = np.array([0.25, 1.0], dtype=np.float32)
 """The paper's TD3 action box (Sec. IV-A); other robot presets use [0, v_max] x [-w_max, w_max]."""
-GOAL_TOLERANCE = 0.25
-"""Success radius, m (Eq. 8, DESIGN.md section 5)."""
 ACTION_TYPES = {"discrete-3": "dqn", "continuous": "td3", "dqn": "dqn", "td3": "td3"}
 """Action ids by type and their aliases, the paper's algorithm names (-> the internal kind)."""
 

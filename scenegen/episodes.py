@@ -123,12 +123,11 @@ def check_episodes(
             raise SuiteError(f"{where}: start {e.start!r} / goal {e.goal!r} must be finite (x, y, yaw) / (x, y)")
         cells = []
         for name, (x, y) in (("start", e.start[:2]), ("goal", e.goal)):
-            if not (0.0 <= x < width_m and 0.0 <= y < height_m):
+            if (cell := _cell(x, y, grid.shape, height_m, resolution)) is None:
                 raise SuiteError(
                     f"{where}: {name} ({x:.3f}, {y:.3f}) lies outside the {width_m:g} x {height_m:g} m scene"
                 )
-            r = min(int((height_m - y) / resolution), grid.shape[0] - 1)
-            c = min(int(x / resolution), grid.shape[1] - 1)
+            r, c = cell
             need = robot_radius + margin
             if clearance[r, c] < need - 1e-9:
                 raise SuiteError(
@@ -182,13 +181,23 @@ def repeat_episodes(
                 radius, angle = jitter_m * math.sqrt(rng.uniform()), rng.uniform(-math.pi, math.pi)
                 x, y = e.start[0] + radius * math.cos(angle), e.start[1] + radius * math.sin(angle)
                 yaw = math.remainder(e.start[2] + rng.uniform(-jitter_yaw, jitter_yaw), 2 * math.pi)
-                r, c = int((height_m - y) / resolution), int(x / resolution)
-                if 0 <= r < grid.shape[0] and 0 <= c < grid.shape[1] and clearance[r, c] >= robot_radius + margin:
+                cell = _cell(x, y, grid.shape, height_m, resolution)
+                if cell is not None and clearance[cell] >= robot_radius + margin:
                     out.append(Episode(len(out), (x, y, yaw), e.goal, first))
                     break
             else:
                 raise SuiteError(f"episode {e.index}: no jittered start with clearance in {max_tries} draws")
     return out
+
+
+def _cell(x: float, y: float, shape: tuple[int, ...], height_m: float, resolution: float) -> tuple[int, int] | None:
+    """(row, col) of the pixel holding scene point (x, y) m (row 0 at the top), or None outside the grid."""
+    if not (x >= 0.0 and y <= height_m):
+        return None
+    r, c = math.floor((height_m - y) / resolution), math.floor(x / resolution)
+    if r == shape[0] and y == 0.0:  # the bottom edge belongs to the last row
+        r -= 1
+    return (r, c) if 0 <= r < shape[0] and 0 <= c < shape[1] else None
 
 
 def episodes_to_json(episodes: Sequence[Episode], scene_id: str, scene_hash: str, params: dict) -> str:

@@ -16,6 +16,7 @@ Frames: the Scene's origin is its lower-left corner (DESIGN.md section 2), so a 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import xml.etree.ElementTree as ET
@@ -260,6 +261,5 @@ def world_scene(
 
 
 def _shift(o: Obstacle, dx: float, dy: float) -> Obstacle:
-    if o.kind == "polygon":
-        return Obstacle.polygon([(x + dx, y + dy) for x, y in o.vertices], height=o.height)
-    return Obstacle(o.kind, o.height, (o.center[0] + dx, o.center[1] + dy), o.size, o.yaw, o.radius)
+    # SDF gives boxes and cylinders only: both are placed by their centre.
+    return dataclasses.replace(o, center=(o.center[0] + dx, o.center[1] + dy))
