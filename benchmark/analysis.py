@@ -58,6 +58,7 @@ from tqdm import tqdm
 
 from benchmark.agents.config import DQNConfig
 from benchmark.agents.folder import load_config
+from benchmark.analysis_options import DEGENERATE_DEFAULT, DEGENERATE_RULES, SS_TRAIN_EPISODES, SS_TRAIN_SEED
 from benchmark.env import package_version
 from benchmark.errors import BenchmarkError
 from benchmark.log import read_episode
@@ -107,16 +108,7 @@ __all__ = [
 CACHE_VERSION = 2
 """Bumped whenever the cached numbers would change for the same inputs."""
 N_MAX_PERCENTILE = 95.0
-DEGENERATE_RULES = ("skip", "opencv")
-DEGENERATE_DEFAULT = "skip"
-"""SS_local leaves constant local maps out by default: under OpenCV's rule a constant template scores 1, so an empty
-local map (nothing within range) would count as a perfect match and open scenes would look like the training scene
-(paper12-v0 scene j: +0.205 under OpenCV's rule, -0.063 skipping its 221 empty maps of 493)."""
 SS_TRAIN_FILE = "ss_train.json"
-SS_TRAIN_EPISODES = 100
-SS_TRAIN_SEED = 3000
-"""Fresh validation episodes of the training scene for an agent's shipped SS_train (seed 3000: not the suite's
-episodes and not the checkpoint selection's seeds 1000 and 2000)."""
 
 
 class AnalysisError(BenchmarkError, ValueError):

@@ -8,28 +8,24 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import pandas as pd
-
-from benchmark.analysis import (
-    DEGENERATE_DEFAULT,
-    DEGENERATE_RULES,
-    SS_TRAIN_EPISODES,
-    SS_TRAIN_SEED,
-    AnalysisError,
-    agent_ss_train,
-    fit_runs,
-    similarity_for_run,
-)
+from benchmark.analysis_options import DEGENERATE_DEFAULT, DEGENERATE_RULES, SS_TRAIN_EPISODES, SS_TRAIN_SEED
 from benchmark.errors import BenchmarkError
-from benchmark.results import format_summary, read_journal, summarize, to_frame
-from benchmark.runner import RunConfig, run
-from metrics.similarity import CoarseSearch
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+# The handlers import the runner, the analysis and pandas themselves: those pull in torch, PyBullet and scipy
+# (~6 s), which `scenebench --help` or `suite list` must not pay for.
 
 __all__ = ["register", "register_fit", "register_similarity_run", "register_ss_train"]
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from benchmark.results import format_summary, read_journal, summarize, to_frame
+    from benchmark.runner import RunConfig, run
+
     try:
         kwargs = json.loads(args.policy_kwargs) if args.policy_kwargs else {}
     except json.JSONDecodeError as err:
@@ -64,6 +60,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 def load_run_table(run_dir: str | Path) -> pd.DataFrame:
     """The episodes table of a run folder (from its journal, so unfinished runs show too)."""
+    import pandas as pd
+
+    from benchmark.results import read_journal, to_frame
+
     path = Path(run_dir)
     if not (path / "episodes.jsonl").exists() and not (path / "episodes.parquet").exists():
         raise BenchmarkError(f"{str(path)!r} holds no episodes; give a folder written by `scenebench run`")
@@ -77,6 +77,8 @@ def load_run_table(run_dir: str | Path) -> pd.DataFrame:
 
 
 def _cmd_summary(args: argparse.Namespace) -> int:
+    from benchmark.results import format_summary, summarize
+
     summary = summarize(load_run_table(args.run_dir))
     print(summary.to_json(orient="records") if args.json else format_summary(summary))
     return 0
@@ -120,6 +122,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _angles(step: int) -> tuple[int, ...]:
+    from benchmark.analysis import AnalysisError
+
     if step < 1 or 360 % step:
         raise AnalysisError(f"--angle-step {step} must divide 360 (1, 2, 5, 10, ...)")
     return tuple(range(step, 361, step))
@@ -138,11 +142,15 @@ def _add_matching(p: argparse.ArgumentParser) -> None:
 
 
 def _matching(args: argparse.Namespace) -> dict:
+    from metrics.similarity import CoarseSearch
+
     return {"spacing": args.spacing, "n_max": args.n_max, "style": args.style, "angles": _angles(args.angle_step),
             "coarse": CoarseSearch() if args.coarse else None, "max_maps": args.max_maps, "device": args.device}
 
 
 def _cmd_similarity_run(args: argparse.Namespace) -> int:
+    from benchmark.analysis import similarity_for_run
+
     table = similarity_for_run(args.run_dir, args.train_scene, args.agent, train_run=args.train_run,
                                degenerate=args.degenerate, seed=args.seed, workers=args.workers,
                                **_matching(args))  # fmt: skip
@@ -174,6 +182,8 @@ def register_similarity_run(similarity_subparsers: argparse._SubParsersAction) -
 
 
 def _cmd_ss_train(args: argparse.Namespace) -> int:
+    from benchmark.analysis import agent_ss_train
+
     record = agent_ss_train(args.agent_dir, episodes=args.episodes, seed=args.seed, workers=args.workers,
                             work_dir=args.work_dir, **_matching(args))  # fmt: skip
     score = record["score"]
@@ -203,6 +213,8 @@ def register_ss_train(similarity_subparsers: argparse._SubParsersAction) -> argp
 
 
 def _cmd_fit(args: argparse.Namespace) -> int:
+    from benchmark.analysis import fit_runs
+
     page = fit_runs(args.run_dirs, args.similarity, args.out, seed=args.seed, n_boot=args.n_boot, bins=args.bins,
                     degenerate=args.degenerate)  # fmt: skip
     print(f"wrote {page}")

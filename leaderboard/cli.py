@@ -15,7 +15,6 @@ from pathlib import Path
 
 from leaderboard.errors import LeaderboardError
 from leaderboard.protocol import PROTOCOLS, SECRET_FILE_ENV, load_secret
-from leaderboard.service import submit
 from leaderboard.storage import Store, default_db_path, to_json
 
 __all__ = ["register"]
@@ -29,6 +28,8 @@ def _store(args: argparse.Namespace) -> Store:
 
 
 def _cmd_submit(args: argparse.Namespace) -> int:
+    from leaderboard.service import submit  # the evaluator pulls in the runner (torch, PyBullet): not at start-up
+
     s = submit(Path(args.db), Path(args.path), args.protocol, evaluate=not args.queue, trusted_code=args.trusted_code)
     ev = s["evaluation"]
     line = f"submission {s['id']} {s['name']}: {s['status']}"

@@ -28,14 +28,16 @@ import hmac
 import os
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from benchmark.runner import EpisodeTask, episode_seed
 from leaderboard.errors import ProtocolError
 from metrics.registry import Registry
 from scenegen.suites import PROCEDURAL_LEVELS, Suite, load_suite
+
+if TYPE_CHECKING:
+    from benchmark.runner import EpisodeTask
 
 __all__ = [
     "PROTOCOLS",
@@ -129,6 +131,8 @@ class Protocol:
                 f"protocol {self.name} runs the test split, whose episodes come from the operator secret; set"
                 f" {SECRET_ENV} or {SECRET_FILE_ENV}"
             )
+        from benchmark.runner import episode_seed  # the runner pulls in PyBullet and torch: not at CLI start-up
+
         out = []
         for scene in self.scenes:
             count = len(suite.scene(scene).episodes())
@@ -145,6 +149,8 @@ class Protocol:
 
     def tasks(self, suite: Suite, secret: bytes | None, policy: str, run_dir: Path) -> list[EpisodeTask]:
         """Runner tasks of the protocol for a policy id (no MCAP logs, the policy isolated)."""
+        from benchmark.runner import EpisodeTask
+
         return [
             EpisodeTask(
                 str(suite.path),

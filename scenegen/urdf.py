@@ -9,10 +9,12 @@ PyBullet keeps a static triangle mesh instead of a convex hull, which keeps non-
 from __future__ import annotations
 
 from pathlib import Path
-
-import trimesh
+from typing import TYPE_CHECKING
 
 from scenegen.scene import CIRCLE_KINDS, RECT_KINDS, Obstacle, Scene
+
+if TYPE_CHECKING:
+    import trimesh
 
 __all__ = ["polygon_mesh", "scene_urdf"]
 
@@ -33,6 +35,8 @@ def _f(value: float) -> str:
 
 def polygon_mesh(obstacle: Obstacle) -> trimesh.Trimesh:
     """Polygon footprint extruded from z = 0 to ``obstacle.height`` (m), as a watertight trimesh."""
+    import trimesh  # imported here: trimesh takes ~1 s to import and only polygon obstacles need it
+
     return trimesh.creation.extrude_polygon(obstacle.geometry, obstacle.height)
 
 
@@ -60,7 +64,9 @@ def scene_urdf(scene: Scene, mesh_dir: str = "meshes") -> tuple[str, dict[str, b
             geometry = f'<cylinder radius="{_f(obstacle.radius)}" length="{_f(h)}"/>'
         else:
             name = f"{mesh_dir}/obstacle_{i:03d}.stl"
-            meshes[name] = trimesh.exchange.stl.export_stl(polygon_mesh(obstacle))
+            from trimesh.exchange.stl import export_stl
+
+            meshes[name] = export_stl(polygon_mesh(obstacle))
             origin = '<origin xyz="0 0 0" rpy="0 0 0"/>'
             geometry = f'<mesh filename="{name}" scale="1 1 1"/>'
         concave = ' concave="yes"' if obstacle.kind == "polygon" else ""

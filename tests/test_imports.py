@@ -70,3 +70,24 @@ def test_the_rules_catch_an_upward_import_and_each_kind_of_private_use(tmp_path:
     assert len(found) == 4, found
     assert "imports leaderboard.storage" in found[0] and "_matching" in found[1] and "_positive_float" in found[2]
     assert "similarity._windows" in found[3]
+
+
+HEAVY = ("torch", "matplotlib", "scipy.stats", "statsmodels", "trimesh", "pandas", "uvicorn")
+"""Modules of 0.3-2 s import time each that only the commands needing them may load (issue 22: start-up < 1.5 s)."""
+
+
+def test_the_command_line_starts_without_heavy_modules() -> None:
+    # A fresh interpreter, as the console script is: building the full parser and running a command that needs no
+    # simulator (`suite list`) must leave torch, matplotlib, scipy.stats, ... unimported (PyBullet itself imports in milliseconds).
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, contextlib, io\n"
+        "import scenebench_cli\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    scenebench_cli.main(['suite', 'list'])\n"
+        f"print(','.join(m for m in {HEAVY!r} if m in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
+    assert out.stdout.strip() == "", f"`scenebench suite list` imported {out.stdout.strip()}"

@@ -21,7 +21,6 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from benchmark.agents.config import PRESETS, AgentConfigError, DQNConfig, TD3Config, preset_config
-from benchmark.agents.folder import load_config
 
 __all__ = ["main", "register"]
 
@@ -57,6 +56,8 @@ def _cmd_train(args: argparse.Namespace) -> int:
         # A resumed run starts from its own config, so `--resume --out DIR` is enough (a run started from a preset
         # would otherwise differ from the Table I defaults); the options given change what they name, and
         # train_dqn / train_td3 refuse changes outside the resumable fields.
+        from benchmark.agents.folder import load_config  # torch: imported only when a command needs it
+
         own = load_config(Path(args.out))
         if not isinstance(own, cls):
             raise AgentConfigError(f"{args.out!r} holds a {type(own).__name__[:-6].upper()} agent; resume it with "
