@@ -78,7 +78,8 @@ HEAVY = ("torch", "matplotlib", "scipy.stats", "statsmodels", "trimesh", "pandas
 
 def test_the_command_line_starts_without_heavy_modules() -> None:
     # A fresh interpreter, as the console script is: building the full parser and running a command that needs no
-    # simulator (`suite list`) must leave torch, matplotlib, scipy.stats, ... unimported (PyBullet itself imports in milliseconds).
+    # simulator (`suite list`) must leave torch, matplotlib, scipy.stats, ... unimported (PyBullet itself imports
+    # in milliseconds).
     import subprocess
     import sys
 
