@@ -1,4 +1,4 @@
-"""``scenebench leaderboard ...``: submit, list, show, export, token add, serve (thin layers over the package;
+"""``scenebench leaderboard ...``: init, submit, list, show, export, token add, serve (thin layers over the package;
 ``submit`` is :func:`leaderboard.service.submit`).
 
 Every subcommand takes ``--db PATH`` (default :func:`leaderboard.storage.default_db_path`). A refused
@@ -13,7 +13,7 @@ import os
 import sys
 from pathlib import Path
 
-from leaderboard.errors import LeaderboardError
+from leaderboard.errors import EvaluationFailed, LeaderboardError
 from leaderboard.protocol import PROTOCOLS, SECRET_FILE_ENV, load_secret
 from leaderboard.storage import Store, default_db_path, to_json
 
@@ -31,23 +31,35 @@ def _cmd_submit(args: argparse.Namespace) -> int:
     from leaderboard.service import submit  # the evaluator pulls in the runner (torch, PyBullet): not at start-up
 
     s = submit(Path(args.db), Path(args.path), args.protocol, evaluate=not args.queue, trusted_code=args.trusted_code)
+    if s["status"] == "failed":  # one line on stderr, exit code 2, like every refusal
+        reason = " ".join(str(s["reason"]).split())
+        raise EvaluationFailed(f"submission {s['id']} {s['name']} ({s['protocol']}) failed: {reason}")
     ev = s["evaluation"]
-    line = f"submission {s['id']} {s['name']}: {s['status']}"
+    line = f"submission {s['id']} {s['name']} ({s['protocol']}): {s['status']}"
     if ev:
         line += f" (SR {ev['sr']:.3f}, SPL {ev['spl']:.3f}, transferability {ev['transferability']:.3f})"
-    elif s["reason"]:
-        line += f": {s['reason']}"
     print(line)
-    return 0 if s["status"] in ("done", "queued") else 1
+    return 0
+
+
+def _cmd_init(args: argparse.Namespace) -> int:
+    from leaderboard.template import init_submission
+
+    files = init_submission(args.folder, args.name)
+    print(f"wrote {', '.join(str(f) for f in files)}")
+    print(f"next: edit agent.py, then `scenebench leaderboard submit {args.folder} --protocol leaderboard-dev-v1`")
+    return 0
 
 
 def _cmd_list(args: argparse.Namespace) -> int:
     store = _store(args)
     rows = store.leaderboard(args.protocol)
-    print(f"{'rank':>4}  {'id':>4}  {'protocol':<20} {'SR':>6} {'SPL':>6} {'BARN':>6} {'transf':>6}  name")
+    print(f"{'rank':>4}  {'id':>4}  {'protocol':<20} {'SR':>6} {'95% CI':>12} {'SPL':>6} {'BARN':>6} {'transf':>6}"
+          "  name")  # fmt: skip
     for r in rows:
-        print(f"{r['rank']:>4}  {r['id']:>4}  {r['protocol']:<20} {r['sr']:6.3f} {r['spl']:6.3f} {r['barn']:6.3f}"
-              f" {r['transferability']:6.3f}  {r['name']}")  # fmt: skip
+        ci = f"[{r['sr_low']:.2f}, {r['sr_high']:.2f}]"
+        print(f"{r['rank']:>4}  {r['id']:>4}  {r['protocol']:<20} {r['sr']:6.3f} {ci:>12} {r['spl']:6.3f}"
+              f" {r['barn']:6.3f} {r['transferability']:6.3f}  {r['name']}")  # fmt: skip
     pending = [s for s in store.submissions() if s["status"] != "done"]
     for s in pending:
         print(f"   -  {s['id']:>4}  {s['protocol']:<20} {s['status']:>6}  {s['name']}  {s['reason'][:80]}")
@@ -87,7 +99,11 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     if args.secret_file:
         # the evaluator hides the file named by this variable from every sandbox (and reads the secret from it)
         os.environ[SECRET_FILE_ENV] = str(Path(args.secret_file).resolve())
-    app = create_app(args.db, load_secret(args.secret_file), default_protocol=args.protocol,
+    secret = load_secret(args.secret_file)
+    if args.protocol is None and secret is None:
+        print("no operator secret: serving the public protocols (default leaderboard-dev-v1); give --secret-file to "
+              "evaluate leaderboard-v1's hidden episodes", file=sys.stderr)  # fmt: skip
+    app = create_app(args.db, secret, default_protocol=args.protocol,
                      trusted_code=args.trusted_code, evaluators=args.evaluators)  # fmt: skip
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")
     return 0
@@ -105,10 +121,16 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     p = add("submit", "validate, store and evaluate a submission folder or .tar.gz")
     p.add_argument("path")
-    p.add_argument("--protocol", default="leaderboard-v1", help=f"protocol id ({', '.join(PROTOCOLS.ids())})")
+    p.add_argument("--protocol", default=None,
+                   help=f"protocol id ({', '.join(PROTOCOLS.ids())}); default leaderboard-v1 where the operator secret "
+                        "is set, else the public leaderboard-dev-v1")  # fmt: skip
     p.add_argument("--queue", action="store_true", help="only queue it (a running server evaluates it)")
     p.add_argument("--trusted-code", action="store_true", help=TRUSTED_HELP)
     p.set_defaults(func=_cmd_submit)
+    p = cmds.add_parser("init", help="write a working submission template (submission.toml, agent.py) into FOLDER")
+    p.add_argument("folder")
+    p.add_argument("--name", default=None, help="submission name (default: the folder's name)")
+    p.set_defaults(func=_cmd_init)
     p = add("list", "the ranked leaderboard and pending submissions")
     p.add_argument("--protocol", default=None)
     p.set_defaults(func=_cmd_list)
@@ -128,8 +150,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = add("serve", "run the web leaderboard and its evaluation worker")
     p.add_argument("--host", default="127.0.0.1")
     p.add_argument("--port", type=int, default=8000)
-    p.add_argument("--protocol", default="leaderboard-v1",
-                   help=f"default upload protocol ({', '.join(PROTOCOLS.ids())})")  # fmt: skip
+    p.add_argument("--protocol", default=None,
+                   help=f"default upload protocol ({', '.join(PROTOCOLS.ids())}); default leaderboard-v1 with a "
+                        "secret, else leaderboard-dev-v1; a hidden protocol without a secret is refused")  # fmt: skip
     p.add_argument("--secret-file", default=None, help="operator secret of the test split (else the env vars)")
     p.add_argument("--trusted-code", action="store_true", help=TRUSTED_HELP)
     p.add_argument("--evaluators", type=int, default=1,

@@ -94,6 +94,13 @@ class Protocol:
         """Whether episodes are drawn from the operator secret (the ``test`` split)."""
         return self.split == "test"
 
+    def describe(self) -> str:
+        """One line for people: what a submission runs under this protocol."""
+        hidden = ("which episodes run is drawn from the operator's secret" if self.needs_secret
+                  else "public episodes, reproducible locally")  # fmt: skip
+        return (f"{self.suite} {self.split} split: {len(self.scenes)} scenes x {self.episodes_per_scene} episodes, "
+                f"{self.time_limit_s:g} s per episode, {hidden}; transferability against {self.reference_scene}")
+
     def spec_dict(self) -> dict[str, Any]:
         """JSON form (stored with every evaluation)."""
         out = asdict(self)

@@ -357,14 +357,15 @@ def _limit(workdir: Path, limits: SandboxLimits, report: dict[str, Any], uid: in
 
 
 def _sandbox_main(conn: Any, spec: str, kwargs: Mapping[str, Any], workdir: str, limits: SandboxLimits,
-                  uid: int | None, hide: tuple[str, ...], isolation: str) -> None:  # fmt: skip
+                  uid: int | None, hide: tuple[str, ...], isolation: str,
+                  default_observation: str | None = None) -> None:  # fmt: skip
     """Child process: enter the sandbox, then serve the policy like PolicyProcess's child does."""
     from benchmark.policies import process
 
     _drop_tracker()
     _preload_codecs()
     enter_sandbox(Path(workdir), limits, uid, hide, isolation)
-    process.serve_policy(conn, spec, kwargs)
+    process.serve_policy(conn, spec, kwargs, default_observation)
 
 
 def _drop_tracker() -> None:
@@ -707,6 +708,8 @@ class SandboxedPolicy(PolicyProcess):
             killed with a PolicyFailure that says so, however much of its per-step limit is left.
         scratch: Folder for the launcher's own files (bubblewrap mode), or None for the system's temporary folder;
             the leaderboard passes the evaluation's folder, so a killed evaluator leaves nothing elsewhere.
+        observation: Observation id given to a policy that declares none (the submission's ``submission.toml``
+            declares it once).
 
     Raises:
         SandboxUnavailable: no isolation here and ``trusted_code`` is False.
@@ -715,8 +718,9 @@ class SandboxedPolicy(PolicyProcess):
     def __init__(self, spec: str, workdir: Path, limits: SandboxLimits | None = None, step_timeout: float = 1.0,
                  start_timeout: float = 60.0, hide: tuple[str, ...] = (), trusted_code: bool = False,
                  hide_episodes: bool = False, deadline: float | None = None,
-                 scratch: Path | None = None) -> None:  # fmt: skip
+                 scratch: Path | None = None, observation: str | None = None) -> None:  # fmt: skip
         self.hide_episodes = hide_episodes
+        self.default_observation = observation
         self.deadline = deadline
         self.scratch = scratch
         self.workdir = Path(workdir)
@@ -730,7 +734,8 @@ class SandboxedPolicy(PolicyProcess):
 
     def _child(self, conn: Connection) -> tuple[Any, tuple[Any, ...]]:
         limits = _shared_uid_limits(self.limits, self.uid)
-        return _sandbox_main, (conn, self.spec, {}, str(self.workdir), limits, self.uid, self.hide, self.isolation)
+        return _sandbox_main, (conn, self.spec, {}, str(self.workdir), limits, self.uid, self.hide, self.isolation,
+                               self.default_observation)  # fmt: skip
 
     def _process(self, target: Any, args: tuple[Any, ...]) -> multiprocessing.process.BaseProcess:
         if self.isolation != "bwrap":

@@ -165,7 +165,8 @@ def evaluate_submission(
             policy = SandboxedPolicy(manifest.policy, folder, limits, protocol.step_timeout_s,
                                      protocol.start_timeout_s, hide, trusted_code,
                                      hide_episodes=protocol.needs_secret,
-                                     deadline=start + protocol.max_wall_s, scratch=work)  # fmt: skip
+                                     deadline=start + protocol.max_wall_s, scratch=work,
+                                     observation=manifest.observation)  # fmt: skip
         except PolicyFailure as err:
             raise EvaluationFailed(str(err)) from None
         if policy.observation.name != manifest.observation:

@@ -6,7 +6,8 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
-from leaderboard.protocol import get_protocol, load_secret
+from leaderboard.errors import ProtocolError
+from leaderboard.protocol import SECRET_ENV, SECRET_FILE_ENV, get_protocol, load_secret
 from leaderboard.sandbox import isolation
 from leaderboard.storage import Store
 from leaderboard.submission import read_submission
@@ -15,22 +16,32 @@ from leaderboard.worker import evaluate_in_process
 __all__ = ["submit"]
 
 
-def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: bool = True,
+def submit(db: Path, path: Path, protocol: str | None = None, evaluate: bool = True,
            trusted_code: bool = False) -> dict:  # fmt: skip
     """Validates and stores a submission; with ``evaluate``, evaluates it now. Returns the stored submission.
 
     Args:
         db: The database.
         path: Submission folder or ``.tar.gz``.
-        protocol: Protocol to evaluate it under.
+        protocol: Protocol to evaluate it under; default ``leaderboard-v1`` where the operator secret is set, else
+            the public ``leaderboard-dev-v1``.
         evaluate: Evaluate now (else only queue it).
         trusted_code: Evaluate even where no sandbox isolates the policy (code you trust; the record says so).
 
     Raises:
         SubmissionError: the submission is refused (the reason is in the message).
+        ProtocolError: ``evaluate`` under a protocol of hidden episodes without the operator secret.
         SandboxUnavailable: ``evaluate`` where no sandbox isolates, without ``trusted_code`` (nothing is stored).
     """
-    protocol = get_protocol(protocol).name  # the registered id, whatever spelling was given
+    secret = load_secret()
+    chosen = get_protocol(protocol or ("leaderboard-v1" if secret else "leaderboard-dev-v1"))
+    protocol = chosen.name  # the registered id, whatever spelling was given
+    if evaluate and chosen.needs_secret and not secret:  # refused before anything is stored or run
+        raise ProtocolError(
+            f"protocol {protocol} draws its episodes from the operator secret, which is not set here: set "
+            f"{SECRET_ENV} or {SECRET_FILE_ENV}, --queue it for a server that has the secret, or evaluate it locally "
+            "on the public --protocol leaderboard-dev-v1"
+        )
     if evaluate:
         isolation(trusted_code)
     store = Store(db)
@@ -38,5 +49,5 @@ def submit(db: Path, path: Path, protocol: str = "leaderboard-v1", evaluate: boo
         data, manifest = read_submission(path, Path(scratch))
     sid = store.add_submission(manifest, data, protocol)
     if evaluate and store.claim(sid):
-        evaluate_in_process(store, sid, load_secret(), trusted_code=trusted_code)
+        evaluate_in_process(store, sid, secret, trusted_code=trusted_code)
     return store.submission(sid)

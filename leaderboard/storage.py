@@ -30,6 +30,7 @@ import json
 import math
 import os
 import secrets
+import socket
 import sqlite3
 import time
 from collections.abc import Iterator, Mapping, Sequence
@@ -38,13 +39,16 @@ from typing import Any
 
 from leaderboard.errors import StorageError
 from leaderboard.submission import SubmissionManifest
-from metrics.leaderboard_scores import rank_key
+from metrics.leaderboard_scores import rank_key, sr_interval
 
 __all__ = [
+    "HEARTBEAT_S",
+    "LEASE_S",
     "MIGRATIONS",
     "SCHEMA_VERSION",
     "STATUSES",
     "Store",
+    "claimant",
     "default_db_path",
     "hash_token",
     "to_json",
@@ -93,10 +97,42 @@ MIGRATIONS: tuple[str, ...] = (
         PRIMARY KEY (reference, scene, params)
     ) STRICT;
     """,
+    # 2: claims name their holder (host:pid) and hold a lease renewed while the evaluation runs, so a second
+    # process (a server started while a CLI submit evaluates) re-queues only claims whose holder is gone.
+    """
+    ALTER TABLE submissions ADD COLUMN claimed_by TEXT NOT NULL DEFAULT '';
+    ALTER TABLE submissions ADD COLUMN heartbeat_at REAL;
+    """,
 )
 """Migration i brings the schema from version i to i + 1."""
 SCHEMA_VERSION = len(MIGRATIONS)
 _SCORES = ("sr", "spl", "barn", "collision_rate", "mean_time_s", "transferability")
+LEASE_S = 60.0
+"""A ``running`` claim whose holder has not renewed it for this long (s) is taken as abandoned: its holder's machine
+died or hung. Holders renew every :data:`HEARTBEAT_S`."""
+HEARTBEAT_S = 10.0
+
+
+def claimant() -> str:
+    """This process as a claim holder: ``host:pid``."""
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _holder_gone(holder: str, heartbeat_at: float | None, now: float) -> bool:
+    """Whether a ``running`` claim is abandoned: its lease ran out, or its holder was a process of this host that no
+    longer exists (found at once, without waiting for the lease)."""
+    if heartbeat_at is None or now - heartbeat_at > LEASE_S:
+        return True
+    host, _, pid = holder.rpartition(":")
+    if host != socket.gethostname() or not pid.isdigit():
+        return False
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return True
+    except PermissionError:  # alive, another user's
+        return False
+    return False
 
 
 def default_db_path() -> Path:
@@ -243,19 +279,38 @@ class Store:
         return self._claim("?", (submission_id,)) is not None
 
     def _claim(self, which: str, params: tuple[Any, ...]) -> int | None:
-        # The one statement that starts an evaluation: status and started_at change together.
+        # The one statement that starts an evaluation: status, holder, lease and started_at change together.
+        now = time.time()
         with self.connect(write=True) as conn:
             row = conn.execute(
-                f"UPDATE submissions SET status = 'running', started_at = ? WHERE id = {which} AND status = 'queued'"
-                " RETURNING id",
-                (time.time(), *params),
+                "UPDATE submissions SET status = 'running', started_at = ?, heartbeat_at = ?, claimed_by = ?"
+                f" WHERE id = {which} AND status = 'queued' RETURNING id",
+                (now, now, claimant(), *params),
             ).fetchone()
         return int(row["id"]) if row else None
 
-    def requeue_running(self) -> int:
-        """Puts submissions left ``running`` by a dead worker back in the queue; returns how many."""
+    def heartbeat(self, submission_id: int) -> bool:
+        """Renews this process's claim on a running submission; False if it no longer holds it."""
         with self.connect(write=True) as conn:
-            return conn.execute("UPDATE submissions SET status = 'queued' WHERE status = 'running'").rowcount
+            return conn.execute(
+                "UPDATE submissions SET heartbeat_at = ? WHERE id = ? AND status = 'running' AND claimed_by = ?",
+                (time.time(), submission_id, claimant()),
+            ).rowcount == 1
+
+    def requeue_running(self) -> int:
+        """Puts back in the queue the ``running`` submissions whose holder is gone (a process of this host that no
+        longer exists, or a lease not renewed for :data:`LEASE_S`); live claims, such as a CLI ``submit`` still
+        evaluating, are left alone. Returns how many were re-queued."""
+        now = time.time()
+        with self.connect(write=True) as conn:
+            rows = conn.execute("SELECT id, claimed_by, heartbeat_at FROM submissions WHERE status = 'running'")
+            gone = [r["id"] for r in rows if _holder_gone(r["claimed_by"], r["heartbeat_at"], now)]
+            conn.executemany(
+                "UPDATE submissions SET status = 'queued', claimed_by = '', heartbeat_at = NULL"
+                " WHERE id = ? AND status = 'running'",
+                [(i,) for i in gone],
+            )
+        return len(gone)
 
     def archive(self, submission_id: int) -> tuple[bytes, dict[str, Any], str]:
         """(archive bytes, manifest dict, protocol) of a submission."""
@@ -267,15 +322,21 @@ class Store:
         return bytes(row["archive"]), json.loads(row["manifest"]), str(row["protocol"])
 
     def fail(self, submission_id: int, reason: str) -> None:
-        """Marks a submission ``failed`` with its reason."""
+        """Marks a submission ``failed`` with its reason (never one already ``done``: a late duplicate evaluation
+        cannot undo a finished one)."""
         with self.connect(write=True) as conn:
-            conn.execute("UPDATE submissions SET status = 'failed', reason = ?, finished_at = ? WHERE id = ?",
-                         (reason[:4000], time.time(), submission_id))  # fmt: skip
+            conn.execute("UPDATE submissions SET status = 'failed', reason = ?, finished_at = ? WHERE id = ?"
+                         " AND status != 'done'", (reason[:4000], time.time(), submission_id))  # fmt: skip
 
     def finish(self, submission_id: int, evaluation: Mapping[str, Any], scenes: Sequence[Mapping[str, Any]],
                episodes: Sequence[Mapping[str, Any]]) -> int:  # fmt: skip
-        """Stores an evaluation with its per-scene and per-episode rows and marks the submission ``done``."""
+        """Stores an evaluation with its per-scene and per-episode rows and marks the submission ``done``; returns
+        the evaluation id. A submission already evaluated keeps its first evaluation (that id is returned): a second
+        evaluator that got it through an expired lease changes nothing."""
         with self.connect(write=True) as conn:
+            first = conn.execute("SELECT id FROM evaluations WHERE submission_id = ?", (submission_id,)).fetchone()
+            if first is not None:
+                return int(first["id"])
             cur = conn.execute(
                 "INSERT INTO evaluations(submission_id, protocol, protocol_spec, secret_fingerprint, sandbox,"
                 " reference_scene, sr, spl, barn, collision_rate, mean_time_s, transferability, sr_per_tier, episodes,"
@@ -370,10 +431,13 @@ class Store:
         return [dict(r) for r in rows]
 
     def leaderboard(self, protocol: str | None = None) -> list[dict[str, Any]]:
-        """Ranked ``done`` submissions (best first, :func:`metrics.leaderboard_scores.rank_key`), with rank and
-        ``isolation`` (:data:`leaderboard.sandbox.ISOLATIONS`: ``trusted-code`` means it ran without a sandbox)."""
+        """Ranked ``done`` submissions (best first, :func:`metrics.leaderboard_scores.rank_key`), with rank (within
+        the protocol), ``sr_low``/``sr_high`` (scene-bootstrap 95 % interval,
+        :func:`~metrics.leaderboard_scores.sr_interval`) and ``isolation`` (:data:`leaderboard.sandbox.ISOLATIONS`:
+        ``trusted-code`` means it ran without a sandbox)."""
         query = (
-            "SELECT s.id, s.name, s.authors, s.protocol, s.submitted_at, e.sr, e.spl, e.barn, e.collision_rate,"
+            "SELECT s.id, s.name, s.authors, s.protocol, s.submitted_at, e.id AS evaluation_id, e.sr, e.spl, e.barn,"
+            " e.collision_rate,"
             " e.mean_time_s, e.transferability, e.sr_per_tier, e.episodes, e.secret_fingerprint, e.sandbox"
             " FROM submissions s"
             " JOIN evaluations e ON e.submission_id = s.id WHERE s.status = 'done'"
@@ -384,7 +448,11 @@ class Store:
             args = (protocol,)
         with self.connect() as conn:
             rows = [dict(r) for r in conn.execute(query, args)]
+            scene_sr: dict[int, list[float]] = {}
+            for row in conn.execute("SELECT evaluation_id, sr FROM scene_results ORDER BY evaluation_id, rowid"):
+                scene_sr.setdefault(row["evaluation_id"], []).append(_nan(row["sr"]))
         for r in rows:
+            r["sr_low"], r["sr_high"] = sr_interval(scene_sr.pop(r.pop("evaluation_id"), []))
             r["authors"] = json.loads(r["authors"])
             r["sr_per_tier"] = json.loads(r["sr_per_tier"])
             # how the policy was isolated; records from before isolations were named came from the root sandbox

@@ -2,13 +2,15 @@
 
 Routes:
 
-* ``GET /``: the leaderboard (per protocol, best first; click a column header to sort).
+* ``GET /``: one board per protocol (best first, SR with its scene-bootstrap interval; click a column header to
+  sort), with a line on what each score means.
 * ``GET /submissions/{id}``: status, scores, per-scene results and the SR-vs-SS_global plot (inline SVG).
 * ``GET /submit``, ``POST /submit``: the upload form (file + token field; browsers cannot send a bearer header).
 * ``POST /api/submissions``: multipart field ``file`` (the ``.tar.gz``), optional form field ``protocol``,
   header ``Authorization: Bearer TOKEN``; 201 ``{"id", "status", "url"}``; 401 without or with a wrong token;
   400 (or 413 when too large) with ``{"detail": reason}`` for a refused submission.
 * ``GET /api/leaderboard[?protocol=ID]``: ranked entries as JSON.
+* ``GET /api/submissions``: every submission (id, name, protocol, status, reason, submitted_at), newest first.
 * ``GET /api/submissions/{id}``: one submission with its evaluation, per-scene and per-episode results.
 
 Every page carries a strict Content-Security-Policy (scripts only from ``/static``); user text is HTML-escaped.
@@ -27,13 +29,13 @@ from typing import Annotated, Any
 from fastapi import FastAPI, File, Form, Header, HTTPException, UploadFile
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response
 
-from leaderboard.errors import LeaderboardError, StorageError, SubmissionError
-from leaderboard.protocol import PROTOCOLS, get_protocol
+from leaderboard.errors import LeaderboardError, ProtocolError, StorageError, SubmissionError
+from leaderboard.protocol import PROTOCOLS, SECRET_ENV, get_protocol
 from leaderboard.sandbox import isolation
 from leaderboard.storage import Store, to_json
 from leaderboard.submission import MAX_ARCHIVE_BYTES, validate_archive
 from leaderboard.worker import WorkerPool
-from metrics.leaderboard_scores import PRIMARY_SCORE, TIE_BREAK
+from metrics.leaderboard_scores import PRIMARY_SCORE, TIE_BREAK, sr_interval
 
 __all__ = ["create_app"]
 
@@ -68,26 +70,66 @@ def _page(title: str, body: str, refresh: bool = False) -> HTMLResponse:
     return HTMLResponse(doc, headers={"Content-Security-Policy": _CSP, "X-Content-Type-Options": "nosniff"})
 
 
-def _plot(scenes: list[dict[str, Any]]) -> str:
-    """Inline SVG scatter of SR (y) vs SS_global (x) per scene, axes [0, 1]."""
-    w, h, m = 360, 260, 40
-    pts = []
+def _plot(scenes: list[dict[str, Any]], reference: str) -> str:
+    """Inline SVG scatter of SR (y) against SS_global to the reference scene (x), one point per scene coloured by
+    tier, with ticks every 0.2 on both axes, axis titles and a legend outside the plotting area."""
+    w, h, left, right, top, bottom = 520, 320, 56, 130, 16, 48
+    pw, ph = w - left - right, h - top - bottom
+
+    def px(v: float) -> float:
+        return left + v * pw
+
+    def py(v: float) -> float:
+        return top + (1 - v) * ph
+
+    parts = [f'<rect x="{left}" y="{top}" width="{pw}" height="{ph}" fill="#fff" stroke="#000"/>']
+    for i in range(6):
+        v = i / 5
+        parts.append(f'<line x1="{px(v):.1f}" y1="{top + ph}" x2="{px(v):.1f}" y2="{top + ph + 5}" stroke="#000"/>'
+                     f'<text x="{px(v):.1f}" y="{top + ph + 18}" text-anchor="middle" font-size="12">{v:.1f}</text>'
+                     f'<line x1="{left - 5}" y1="{py(v):.1f}" x2="{left}" y2="{py(v):.1f}" stroke="#000"/>'
+                     f'<text x="{left - 8}" y="{py(v) + 4:.1f}" text-anchor="end" font-size="12">{v:.1f}</text>')
+        if 0 < i < 5:
+            parts.append(f'<line x1="{px(v):.1f}" y1="{top}" x2="{px(v):.1f}" y2="{top + ph}" stroke="#eee"/>'
+                         f'<line x1="{left}" y1="{py(v):.1f}" x2="{left + pw}" y2="{py(v):.1f}" stroke="#eee"/>')
+    parts.append(f'<text x="{left + pw / 2}" y="{h - 8}" text-anchor="middle" font-size="13">SS_global to the '
+                 f"reference scene {_e(reference)}</text>"
+                 f'<text x="14" y="{top + ph / 2}" transform="rotate(-90 14 {top + ph / 2})" text-anchor="middle" '
+                 'font-size="13">success rate (SR)</text>')  # fmt: skip
+    tiers = sorted({s["tier"] for s in scenes}, key=lambda t: (_TIER_ORDER.get(t, 9), t))
     for s in scenes:
         if s["ss_global"] is None or math.isnan(s["ss_global"]) or math.isnan(s["sr"]):
             continue
-        x = m + s["ss_global"] * (w - 2 * m)
-        y = h - m - s["sr"] * (h - 2 * m)
-        pts.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="4" fill="#36c"><title>{_e(s["scene"])}: SS_global '
-                   f'{s["ss_global"]:.3f}, SR {s["sr"]:.2f}</title></circle>')  # fmt: skip
-    axes = (f'<line x1="{m}" y1="{h - m}" x2="{w - m}" y2="{h - m}" stroke="#000"/>'
-            f'<line x1="{m}" y1="{m}" x2="{m}" y2="{h - m}" stroke="#000"/>'
-            f'<text x="{w / 2}" y="{h - 8}" text-anchor="middle">SS_global vs reference scene</text>'
-            f'<text x="12" y="{h / 2}" transform="rotate(-90 12 {h / 2})" text-anchor="middle">SR</text>'
-            f'<text x="{m}" y="{h - m + 14}" text-anchor="middle">0</text>'
-            f'<text x="{w - m}" y="{h - m + 14}" text-anchor="middle">1</text>'
-            f'<text x="{m - 6}" y="{m + 4}" text-anchor="end">1</text>')  # fmt: skip
-    head = f'<svg id="sr-vs-ss" width="{w}" height="{h}" role="img" aria-label="SR vs SS_global">'
-    return f"{head}{axes}{''.join(pts)}</svg>"
+        colour = _TIER_COLOURS[tiers.index(s["tier"]) % len(_TIER_COLOURS)]
+        parts.append(f'<circle cx="{px(s["ss_global"]):.1f}" cy="{py(s["sr"]):.1f}" r="4.5" fill="{colour}" '
+                     f'fill-opacity="0.8"><title>{_e(s["scene"])} ({_e(s["tier"])}): SS_global '
+                     f'{s["ss_global"]:.3f}, SR {s["sr"]:.2f}</title></circle>')  # fmt: skip
+    for i, tier in enumerate(tiers):
+        y = top + 10 + 18 * i
+        parts.append(f'<rect x="{left + pw + 14}" y="{y - 4}" width="9" height="9" '
+                     f'fill="{_TIER_COLOURS[i % len(_TIER_COLOURS)]}"/>'
+                     f'<text x="{left + pw + 28}" y="{y + 4}" font-size="12">{_e(tier)}</text>')
+    head = (f'<svg id="sr-vs-ss" width="{w}" height="{h}" viewBox="0 0 {w} {h}" role="img" '
+            'aria-label="SR against SS_global, one point per scene">')
+    return f"{head}{''.join(parts)}</svg>"
+
+
+_TIER_ORDER = {"easy": 0, "medium": 1, "hard": 2, "all": 3}
+_TIER_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#666666")
+SCORE_HELP = {
+    "SR": "success rate: the share of episodes that reach the goal (the ranking score); the bracket is a 95 % "
+          "bootstrap interval over the protocol's scenes",
+    "SPL": "success weighted by path length: shortest path / path driven on a success, 0 on a failure; mean over "
+           "episodes",
+    "BARN": "the BARN challenge's score: on a success, optimal time / clip(time, 4x, 8x optimal time), 0 otherwise "
+            "(at most 0.25)",
+    "collision": "share of episodes that end in a collision",
+    "mean time s": "mean time of the successful episodes, s",
+    "transferability": "how well success holds up in scenes unlike the training scene: the normalised area under "
+                       "SR against SS_global (Lian & Zhang, Eqs. 16-17) between the reference training scene and "
+                       "each test scene; 1 means the policy succeeds everywhere, however dissimilar the scene",
+}  # fmt: skip
+"""One line per score, shown under the board (and used by the tests to check every column is explained)."""
 
 
 MAX_BODY_BYTES = MAX_ARCHIVE_BYTES + 2**20
@@ -134,7 +176,7 @@ def _isolation(name: str) -> str:
     return _e(name)
 
 
-def create_app(db: str | Path, secret: bytes | None = None, default_protocol: str = "leaderboard-v1",
+def create_app(db: str | Path, secret: bytes | None = None, default_protocol: str | None = None,
                worker: bool = True, poll_s: float = 1.0, trusted_code: bool = False,
                evaluators: int = 1) -> FastAPI:  # fmt: skip
     """The web app over the database ``db``; with ``worker``, a background :class:`Worker` evaluates the queue.
@@ -142,7 +184,8 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     Args:
         db: SQLite file.
         secret: Operator secret for test-split protocols.
-        default_protocol: Protocol of uploads that name none.
+        default_protocol: Protocol of uploads that name none, and the form's first choice; default
+            ``leaderboard-v1`` with a secret, else ``leaderboard-dev-v1`` (what this server can run).
         worker: Start the evaluation worker with the app.
         poll_s: Worker's queue poll interval, s.
         trusted_code: Evaluate uploads even where no sandbox isolates them (the page marks their scores).
@@ -150,8 +193,17 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
 
     Raises:
         SandboxUnavailable: ``worker`` on a machine where no sandbox isolates, without ``trusted_code``.
+        ProtocolError: ``worker`` with a default protocol of hidden episodes (the test split) and no secret.
     """
-    default_protocol = get_protocol(default_protocol).name
+    default_protocol = get_protocol(default_protocol or ("leaderboard-v1" if secret else "leaderboard-dev-v1")).name
+    # what this server can evaluate: protocols of hidden episodes need the operator's secret
+    runnable = [p for p in PROTOCOLS.ids() if secret or not worker or not get_protocol(p).needs_secret]
+    if default_protocol not in runnable:
+        raise ProtocolError(
+            f"protocol {default_protocol} draws its episodes from the operator secret, and this server has none: give "
+            f"--secret-file FILE (or set {SECRET_ENV}), or serve a public protocol such as --protocol "
+            "leaderboard-dev-v1"
+        )
     if not isinstance(evaluators, int) or evaluators < 1:
         raise LeaderboardError(f"--evaluators {evaluators!r} must be an integer >= 1")
     if worker:
@@ -177,6 +229,9 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
             name = get_protocol(protocol or default_protocol).name  # stored as the registered id
         except LeaderboardError as err:
             raise HTTPException(400, str(err)) from None
+        if name not in runnable:
+            raise HTTPException(400, f"this server cannot evaluate {name}: its episodes come from an operator secret "
+                                     f"it does not have; choose one of {', '.join(runnable)}")  # fmt: skip
         if len(data) > MAX_ARCHIVE_BYTES:
             raise HTTPException(413, f"archive is larger than {MAX_ARCHIVE_BYTES} bytes")
         with tempfile.TemporaryDirectory(prefix="scenebench-upload-") as scratch:
@@ -225,6 +280,10 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     def api_leaderboard(protocol: str | None = None) -> Response:
         return Response(to_json(store.leaderboard(protocol)), media_type="application/json")
 
+    @app.get("/api/submissions")
+    def api_submissions() -> Response:
+        return Response(to_json(store.submissions()), media_type="application/json")
+
     @app.get("/api/submissions/{sid}")
     def api_submission(sid: int) -> Response:  # out-of-range ids are a StorageError, hence 404
         try:
@@ -235,26 +294,40 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     @app.get("/", response_class=HTMLResponse)
     def index(protocol: str | None = None) -> HTMLResponse:
         rows = store.leaderboard(protocol)
-        cols = ("rank", "name", "authors", "protocol", "SR", "SPL", "BARN", "collision", "mean time s",
+        cols = ("rank", "name", "authors", "SR [95 % CI]", "SPL", "BARN", "collision", "mean time s",
                 "transferability", "episodes", "sandbox")  # fmt: skip
-        head = "".join(f'<th class="{"l" if c in ("name", "authors", "protocol") else ""}">{_e(c)}</th>' for c in cols)
-        body = "".join(
-            f'<tr><td>{r["rank"]}</td><td class="l"><a href="/submissions/{r["id"]}">{_e(r["name"])}</a></td>'
-            f'<td class="l">{_e(", ".join(r["authors"]))}</td><td class="l">{_e(r["protocol"])}</td>'
-            f"<td>{_f(r['sr'])}</td><td>{_f(r['spl'])}</td><td>{_f(r['barn'])}</td><td>{_f(r['collision_rate'])}</td>"
-            f"<td>{_f(r['mean_time_s'], 1)}</td><td>{_f(r['transferability'])}</td><td>{r['episodes']}</td>"
-            f"<td>{_isolation(r['isolation'])}</td></tr>"
-            for r in rows
-        )
+        head = "".join(f'<th class="{"l" if c in ("name", "authors") else ""}">{_e(c)}</th>' for c in cols)
+        known = list(PROTOCOLS.ids())
+        order = sorted({r["protocol"] for r in rows}, key=lambda p: (known.index(p) if p in known else len(known), p))
+        boards = []
+        for name in order:
+            body = "".join(
+                f'<tr><td>{r["rank"]}</td><td class="l"><a href="/submissions/{r["id"]}">{_e(r["name"])}</a></td>'
+                f'<td class="l">{_e(", ".join(r["authors"]))}</td>'
+                f"<td>{_f(r['sr'])} [{_f(r['sr_low'], 2)}, {_f(r['sr_high'], 2)}]</td><td>{_f(r['spl'])}</td>"
+                f"<td>{_f(r['barn'])}</td><td>{_f(r['collision_rate'])}</td><td>{_f(r['mean_time_s'], 1)}</td>"
+                f"<td>{_f(r['transferability'])}</td><td>{r['episodes']}</td><td>{_isolation(r['isolation'])}</td></tr>"
+                for r in rows if r["protocol"] == name
+            )
+            try:
+                about = get_protocol(name).describe()
+            except LeaderboardError:  # a protocol retired since its evaluations
+                about = "a protocol this version no longer registers"
+            boards.append(f'<h2 id="board-{_e(name)}">{_e(name)}</h2><p class="about">{_e(about)}</p>'
+                          f'<table class="sortable board" data-protocol="{_e(name)}"><thead><tr>{head}</tr></thead>'
+                          f"<tbody>{body}</tbody></table>")  # fmt: skip
+        if not boards:
+            boards.append("<p>No evaluated submission yet: <a href='/submit'>submit a policy</a>.</p>")
         recent = "".join(
-            f'<li><a href="/submissions/{s["id"]}">#{s["id"]} {_e(s["name"])}</a> '
+            f'<li><a href="/submissions/{s["id"]}">#{s["id"]} {_e(s["name"])}</a> ({_e(s["protocol"])}) '
             f'<span class="{_e(s["status"])}">{_e(s["status"])}</span></li>'
             for s in store.submissions()[:20]
         )
-        rule = f"Ranked by {PRIMARY_SCORE.upper()}; ties broken by {', '.join(TIE_BREAK)}."
-        return _page("scenebench leaderboard", f'<p>{_e(rule)}</p><table class="sortable" id="leaderboard">'
-                     f"<thead><tr>{head}</tr></thead><tbody>{body}</tbody></table><h2>Recent submissions</h2>"
-                     f"<ul>{recent}</ul>")  # fmt: skip
+        rule = (f"One board per protocol: scores under different protocols are not comparable. Ranked by "
+                f"{PRIMARY_SCORE.upper()}; ties broken by {', '.join(TIE_BREAK)}.")  # fmt: skip
+        legend = "".join(f"<dt>{_e(k)}</dt><dd>{_e(v)}</dd>" for k, v in SCORE_HELP.items())
+        return _page("scenebench leaderboard", f'<p>{_e(rule)}</p>{"".join(boards)}<h2>What the scores mean</h2>'
+                     f'<dl id="scores">{legend}</dl><h2>Recent submissions</h2><ul>{recent}</ul>')  # fmt: skip
 
     @app.get("/submissions/{sid}", response_class=HTMLResponse)
     def submission_page(sid: int) -> HTMLResponse:
@@ -270,27 +343,44 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
         body = status + info
         ev = s["evaluation"]
         if ev:
-            body += (f"<p>SR {_f(ev['sr'])} &middot; SPL {_f(ev['spl'])} &middot; BARN {_f(ev['barn'])} &middot; "
-                     f"collision rate {_f(ev['collision_rate'])} &middot; mean time {_f(ev['mean_time_s'], 1)} s "
-                     f"&middot; transferability {_f(ev['transferability'])} (reference {_e(ev['reference_scene'])})"
-                     f" &middot; SR per tier {_e(ev['sr_per_tier'])}"
-                     f" &middot; wall {_f(ev['wall_s'], 1)} s &middot; sandbox <span id='isolation'>"
-                     f"{_isolation(ev['sandbox'].get('isolation', 'root'))}</span></p>")  # fmt: skip
+            scenes = s["scenes"]
+            low, high = sr_interval([r["sr"] for r in scenes])
+            summary = (("SR", f"{_f(ev['sr'])} [{_f(low, 2)}, {_f(high, 2)}]"), ("SPL", _f(ev["spl"])),
+                       ("BARN", _f(ev["barn"])), ("collision", _f(ev["collision_rate"])),
+                       ("mean time s", _f(ev["mean_time_s"], 1)), ("transferability", _f(ev["transferability"])))
+            body += ('<table id="summary"><tbody>' + "".join(
+                f'<tr><th class="l" title="{_e(SCORE_HELP[k])}">{_e(k)}</th><td>{v}</td></tr>' for k, v in summary)
+                + f"</tbody></table><p>Reference scene {_e(ev['reference_scene'])} &middot; {ev['episodes']} "
+                f"episodes &middot; wall {_f(ev['wall_s'], 1)} s &middot; sandbox <span id='isolation'>"
+                f"{_isolation(ev['sandbox'].get('isolation', 'root'))}</span></p>")  # fmt: skip
+            tier_rows = []
+            for tier in sorted({r["tier"] for r in scenes}, key=lambda t: (_TIER_ORDER.get(t, 9), t)):
+                mine = [r for r in scenes if r["tier"] == tier]
+                n = sum(int(r["episodes"]) for r in mine)
+                sr = ev["sr_per_tier"].get(tier, math.nan)
+                ss = [r["ss_global"] for r in mine if r["ss_global"] is not None and not math.isnan(r["ss_global"])]
+                tier_rows.append(f'<tr><td class="l">{_e(tier)}</td><td>{len(mine)}</td><td>{n}</td><td>{_f(sr)}</td>'
+                                 f"<td>{_f(sum(ss) / len(ss) if ss else math.nan)}</td></tr>")
+            body += ('<h2>Per difficulty tier</h2><table id="tiers"><thead><tr><th class="l">tier</th><th>scenes</th>'
+                     "<th>episodes</th><th>SR</th><th>mean SS_global</th></tr></thead><tbody>"
+                     f"{''.join(tier_rows)}</tbody></table>")  # fmt: skip
             rows = "".join(
                 f'<tr><td class="l">{_e(r["scene"])}</td><td class="l">{_e(r["tier"])}</td>'
                 f"<td>{_f(r['ss_global'])}</td><td>{r['episodes']}</td><td>{_f(r['sr'])}</td><td>{_f(r['spl'])}</td>"
                 f"<td>{_f(r['barn'])}</td><td>{_f(r['collision_rate'])}</td></tr>"
-                for r in s["scenes"]
+                for r in scenes
             )
-            body += ('<table class="sortable" id="scenes"><thead><tr><th class="l">scene</th><th class="l">tier</th>'
+            body += ("<h2>Success against similarity to the training scene</h2>"
+                     f"{_plot(scenes, ev['reference_scene'])}<h2>Per scene</h2>"
+                     '<table class="sortable" id="scenes"><thead><tr><th class="l">scene</th><th class="l">tier</th>'
                      "<th>SS_global</th><th>episodes</th><th>SR</th><th>SPL</th><th>BARN</th><th>collision</th></tr>"
-                     f"</thead><tbody>{rows}</tbody></table>{_plot(s['scenes'])}")  # fmt: skip
+                     f"</thead><tbody>{rows}</tbody></table>")  # fmt: skip
         return _page(f"Submission #{sid}: {s['name']}", body, refresh=s["status"] in ("queued", "running"))
 
     def _form(message: str = "") -> HTMLResponse:
         options = "".join(
             f'<option value="{_e(p)}"{" selected" if p == default_protocol else ""}>{_e(p)}</option>'
-            for p in PROTOCOLS.ids()
+            for p in runnable
         )
         err = f'<p id="error" class="failed">{_e(message)}</p>' if message else ""
         return _page("Submit a policy", f'{err}<form method="post" action="/submit" enctype="multipart/form-data">'

@@ -6,7 +6,9 @@ queued submission atomically and evaluates it in a separate, long-lived ``spawn`
 parent live there, so nothing a
 submission does (or a crash of PyBullet) can take the server down. An evaluator that passes the protocol's
 ``max_wall_s`` (+30 s) is killed and the submission ends ``failed``; one that dies leaves ``failed`` with its exit
-code. Submissions left ``running`` by a server that was killed are queued again at start.
+code. A claim names its holder (host:pid) and is renewed every few seconds; at start, a worker queues again only
+the submissions whose holder is gone (:meth:`Store.requeue_running`), so a server started while a CLI ``submit`` is
+evaluating leaves that evaluation alone.
 """
 
 from __future__ import annotations
@@ -15,13 +17,14 @@ import multiprocessing
 import shutil
 import tempfile
 import threading
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from leaderboard.protocol import get_protocol
 from leaderboard.sandbox import SandboxLimits
-from leaderboard.storage import Store
+from leaderboard.storage import HEARTBEAT_S, LEASE_S, Store
 
 __all__ = ["Evaluator", "Worker", "WorkerPool", "evaluate_in_process", "run_queue"]
 
@@ -105,7 +108,7 @@ class Evaluator:
         assert self._proc is not None
         try:
             self._conn.send(submission_id)
-            answered = self._conn.poll(wall)
+            answered = self._wait(submission_id, wall)
             if answered:
                 self._conn.recv()
         except (EOFError, OSError):
@@ -120,6 +123,17 @@ class Evaluator:
                 why = f"exceeded {wall:.0f} s of wall-clock time (killed)" if alive else f"died (exit code {code})"
                 self.store.fail(submission_id, f"the evaluator process {why}")
         return str(self.store.submission(submission_id)["status"])
+
+
+    def _wait(self, submission_id: int, wall: float) -> bool:
+        """Waits up to ``wall`` s for the evaluator's answer, renewing this process's claim every HEARTBEAT_S, so
+        that another server or CLI on the same database leaves the submission to us."""
+        deadline = time.monotonic() + wall
+        while (left := deadline - time.monotonic()) > 0:
+            if self._conn.poll(min(left, HEARTBEAT_S)):
+                return True
+            self.store.heartbeat(submission_id)
+        return False
 
 
 def evaluate_in_process(store: Store, submission_id: int, secret: bytes | None = None,
@@ -156,8 +170,8 @@ class Worker(threading.Thread):
         poll_s: Seconds between looks at an empty queue (a new upload calls :meth:`wake`).
         on_done: Called with each finished submission id (tests use it).
         trusted_code: As :class:`Evaluator`.
-        requeue: Put submissions left ``running`` back in the queue when starting (only the first worker of a
-            server does: the others' claims are live).
+        requeue: Put back in the queue the submissions whose holder is gone, at start and every LEASE_S while
+            idle (safe in any number of workers and processes: live claims are left alone).
         name: Thread name.
     """
 
@@ -190,7 +204,12 @@ class Worker(threading.Thread):
             evaluator.close()
 
     def _loop(self, evaluator: Evaluator) -> None:
+        swept = time.monotonic()
         while not self._stop.is_set():
+            if self.requeue and time.monotonic() - swept > LEASE_S:
+                # a CLI submit or another server that died while this one runs leaves its claim behind
+                self.store.requeue_running()
+                swept = time.monotonic()
             sid = self.store.claim_next()
             if sid is None:
                 self._wake.wait(self.poll_s)
@@ -218,7 +237,7 @@ class WorkerPool:
     def __init__(self, store: Store, n: int = 1, **kwargs: Any) -> None:
         if not isinstance(n, int) or n < 1:
             raise ValueError(f"evaluators={n!r} must be an integer >= 1")
-        self.workers = [Worker(store, requeue=False, name=f"leaderboard-worker-{i}", **kwargs) for i in range(n)]
+        self.workers = [Worker(store, name=f"leaderboard-worker-{i}", **kwargs) for i in range(n)]
         self.store = store
 
     def start(self) -> None:

@@ -14,6 +14,9 @@ leaderboard, the report and the tests all call the same formulas:
   protocol's scenes. Points are sorted by SS_global (scenes with equal SS_global are merged into one point with
   their mean SR), integrated with the trapezoid rule, and divided by the SS_global span (max - min), so the score
   is the span-average SR in [0, 1]; with one point or a zero span it is the mean SR of the points.
+* SR interval: a 95 % percentile bootstrap over the protocol's *scenes* (each resample draws scenes with
+  replacement and averages their SRs), so it carries the scene-to-scene variation that an interval over episodes
+  would hide; episodes of one scene are not independent draws of the policy's skill.
 * Ranking: the primary score is SR; ties (equal to 1e-12) are broken by SPL, then BARN score, then the lower
   collision rate, then the earlier submission. :func:`rank_key` returns the key that sorts best first.
 """
@@ -37,6 +40,7 @@ __all__ = [
     "mean_time",
     "nanmean",
     "rank_key",
+    "sr_interval",
     "sr_per_tier",
     "success_rate",
     "transferability_score",
@@ -157,6 +161,30 @@ def aggregate(
         "sr_per_scene": per_scene,
         "transferability": transferability_score([ss_by_scene[s] for s in order], [per_scene[s] for s in order]),
     }
+
+
+def sr_interval(scene_sr: Sequence[float], n_boot: int = 2000, seed: int = 0,
+                level: float = 0.95) -> tuple[float, float]:  # fmt: skip
+    """Scene-bootstrap interval of the protocol SR (see the module docstring).
+
+    Args:
+        scene_sr: (S,) SR of each protocol scene, in [0, 1] (NaN entries are left out). Every protocol scene runs
+            the same number of episodes, so the protocol SR is their mean.
+        n_boot: Bootstrap resamples.
+        seed: Seed of the resampling (the same scenes give the same interval).
+        level: Coverage.
+
+    Returns:
+        (low, high) percentiles of the resampled mean SR; (nan, nan) for no scene.
+    """
+    x = np.asarray([v for v in scene_sr if not math.isnan(v)], dtype=np.float64)
+    if x.size == 0:
+        return (math.nan, math.nan)
+    rng = np.random.default_rng(seed)
+    means = x[rng.integers(0, x.size, size=(n_boot, x.size))].mean(axis=1)
+    tail = (1.0 - level) / 2.0 * 100.0
+    low, high = np.percentile(means, [tail, 100.0 - tail])
+    return (float(low), float(high))
 
 
 def rank_key(scores: Mapping[str, float], submitted_at: float) -> tuple[float, ...]:

@@ -140,8 +140,15 @@ def _factory(spec: str) -> tuple[Callable[..., Any], tuple[Any, ...]]:
     return factory, args
 
 
-def load_policy(spec: str, **kwargs: Any) -> Policy:
+def load_policy(spec: str, default_observation: str | None = None, **kwargs: Any) -> Policy:
     """The policy named by ``spec`` (see the module docstring), built with ``kwargs``.
+
+    Args:
+        spec: Policy id, ``module:factory``, ``file.py[:factory]`` or ``prefix:ARG``.
+        default_observation: Observation id given to a policy that declares none (no ``observation`` attribute,
+            or None): a leaderboard submission declares it once, in ``submission.toml``. Default: for a policy
+            file, the ``observation`` of a ``submission.toml`` beside it.
+        **kwargs: Arguments of the policy factory.
 
     Raises:
         PolicyLoadError: unknown id (the nearest is suggested), unimportable module or file, a factory that
@@ -154,8 +161,31 @@ def load_policy(spec: str, **kwargs: Any) -> Policy:
         raise
     except Exception as err:
         raise PolicyLoadError(f"policy factory for {spec!r} raised {type(err).__name__}: {err}") from None
+    if default_observation is None and getattr(policy, "observation", None) is None:
+        default_observation = _manifest_observation(spec)
+    if default_observation is not None and getattr(policy, "observation", None) is None:
+        try:
+            policy.observation = ObservationSpec(default_observation)
+        except AttributeError:  # __slots__ or a read-only property: the policy must then declare it itself
+            pass
     check_policy(policy, spec)
     return policy
+
+
+def _manifest_observation(spec: str) -> str | None:
+    """The ``observation`` of the ``submission.toml`` beside a policy file (``path/agent.py[:factory]``), so a
+    leaderboard submission runs locally as it is evaluated, declaring its observation once; None otherwise."""
+    import tomllib
+
+    path_part = spec.partition(".py:")[0] + ".py" if ".py:" in spec else spec
+    manifest = Path(path_part).with_name("submission.toml")
+    if not path_part.endswith(".py") or not manifest.is_file():
+        return None
+    try:
+        value = tomllib.loads(manifest.read_text()).get("observation")
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as err:
+        raise PolicyLoadError(f"{str(manifest)!r} beside the policy cannot be read ({err}); fix its TOML") from None
+    return value if isinstance(value, str) and value else None
 
 
 def check_policy(policy: Any, spec: str = "policy") -> None:

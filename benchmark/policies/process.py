@@ -54,8 +54,11 @@ def _describe(err: BaseException) -> str:
     return f"{type(err).__name__}: {err}{where}"
 
 
-def serve_policy(conn: Connection, spec: str, kwargs: Mapping[str, Any]) -> None:
-    """Child process: build the policy, then answer requests until told to stop.
+def serve_policy(
+    conn: Connection, spec: str, kwargs: Mapping[str, Any], default_observation: str | None = None
+) -> None:
+    """Child process: build the policy (``default_observation`` as :func:`benchmark.policies.load_policy`), then
+    answer requests until told to stop.
 
     One child can serve several episodes at once, each in a *slot* with its own policy instance (built on first
     use): ``reset``/``act`` address slot 0; ``reset_slot (slot, episode)``, ``renew slot`` (a fresh instance after
@@ -65,7 +68,7 @@ def serve_policy(conn: Connection, spec: str, kwargs: Mapping[str, Any]) -> None
     from benchmark.policies import load_policy  # imported here: the child starts from a fresh interpreter
 
     try:
-        policies = {0: load_policy(spec, **dict(kwargs))}
+        policies = {0: load_policy(spec, default_observation, **dict(kwargs))}
     except BaseException as err:
         conn.send(("error", _describe(err)))
         return
@@ -73,7 +76,7 @@ def serve_policy(conn: Connection, spec: str, kwargs: Mapping[str, Any]) -> None
 
     def instance(slot: int) -> Any:
         if slot not in policies:
-            policies[slot] = load_policy(spec, **dict(kwargs))
+            policies[slot] = load_policy(spec, default_observation, **dict(kwargs))
         return policies[slot]
 
     def answer(call: Any, *args: Any) -> None:

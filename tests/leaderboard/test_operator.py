@@ -95,7 +95,8 @@ def test_an_ordinary_operator_with_bubblewrap_evaluates_in_isolation(public_tmp:
            "SCENEBENCH_LEADERBOARD_SECRET_FILE": str(secret_file)}  # fmt: skip
     done = _cli(["leaderboard", "submit", str(sub), "--protocol", "leaderboard-smoke-v0", "--db", str(db)],
                 OPERATOR_UID, env)  # fmt: skip
-    assert done.returncode == 1, done.stderr  # the hostile policy fails to load: its report is the reason
+    # the hostile policy fails to load: its report is the reason, printed as the one error line of exit code 2
+    assert done.returncode == 2 and "failed" in done.stderr and done.stderr.count("\n") == 1, done.stderr
     record = Store(db).submission(1)
     assert record["status"] == "failed"
     _check_isolated(_report(record["reason"]), {**targets, "secret_file": str(secret_file)}, got, None)

@@ -138,10 +138,11 @@ def test_browser_upload_waits_for_done_and_sees_it_ranked(server, tmp_path):
             assert page.locator("#scenes tbody tr").count() == 2
             assert page.locator("#sr-vs-ss circle").count() == 2
             page.goto(server["url"] + "/?protocol=leaderboard-test-v0")
-            row = page.locator("#leaderboard tbody tr", has_text="browser-entry")
+            board = 'table.board[data-protocol="leaderboard-test-v0"]'  # one board per protocol
+            row = page.locator(f"{board} tbody tr", has_text="browser-entry")
             assert row.count() == 1 and row.locator("td").first.text_content().strip() == "1"
-            page.locator("#leaderboard th", has_text="SR").first.click()  # sorting keeps the row
-            assert page.locator("#leaderboard tbody tr", has_text="browser-entry").count() == 1
+            page.locator(f"{board} th", has_text="SR").first.click()  # sorting keeps the row
+            assert page.locator(f"{board} tbody tr", has_text="browser-entry").count() == 1
         finally:
             browser.close()
 
