@@ -38,7 +38,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo = sub.add_parser("demo", help="run the main job on its embedded defaults")
     demo.add_argument("--out", default="runs/demo", help="output folder (default: runs/demo)")
     demo.add_argument("--quick", action="store_true", help="fewer episodes and maps: the same pipeline in ~3 minutes")
-    demo.add_argument("--db", default=None, help="leaderboard database (default: the user's embedded one)")
+    demo.add_argument("--db", default=None, help="leaderboard database (default: OUT/leaderboard.sqlite)")
     demo.set_defaults(func=_cmd_demo)
     scenegen_cli.register(sub)
     importers_cli.register(sub)

@@ -15,9 +15,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import shutil
+import threading
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -92,6 +95,27 @@ def _submission(agent: Path, folder: Path) -> Path:
     return folder
 
 
+@contextlib.contextmanager
+def _ticker(what: str, every_s: float = 15.0) -> Iterator[None]:
+    """Prints ``what: N s`` every ``every_s`` while the block runs (a stage without its own progress bar), so the
+    demo never sits silent for minutes."""
+    done = threading.Event()
+    start = time.perf_counter()
+
+    def tick() -> None:
+        while not done.wait(every_s):
+            print(f"{what}: {time.perf_counter() - start:.0f} s", flush=True)
+
+    thread = threading.Thread(target=tick, daemon=True)
+    thread.start()
+    try:
+        yield
+    finally:
+        done.set()
+        thread.join()
+        print(f"{what}: finished in {time.perf_counter() - start:.0f} s", flush=True)
+
+
 def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = None) -> dict[str, Path]:
     """Runs the whole pipeline into ``out``; returns the paths of its outputs."""
     settings = settings or DemoSettings()
@@ -124,13 +148,12 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
             agent if label == "agent" else None,
             coarse=coarse,
             max_maps=settings.max_maps,
-            progress=False,
+            progress=True,
         )
     print("[demo] fitting success rate against similarity and complexity, ranking scenes, writing the report")
     report_html = fit_runs(list(runs.values()), out=out / "report")
     from leaderboard.sandbox import isolation
     from leaderboard.service import submit
-    from leaderboard.storage import default_db_path
 
     # The shipped agent is scenebench's own code, so the demo marks it trusted: it runs in the sandbox where one
     # isolates (bubblewrap, or a root evaluator), and elsewhere unsandboxed, which the record and the page show.
@@ -138,8 +161,9 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
     how = "sandboxed by " + mode if mode != "trusted-code" else "as trusted code without a sandbox (none available)"
     print(f"[demo] submitting the agent to the leaderboard ({settings.protocol}); the shipped agent is trusted "
           f"code, evaluated {how}")  # fmt: skip
-    db = db or default_db_path()
-    submitted = submit(db, _submission(agent, out / "submission"), settings.protocol, trusted_code=True)
+    db = db or out / "leaderboard.sqlite"  # the demo's own: a demo never shows up in another checkout's board
+    with _ticker(f"[demo] evaluating on {settings.protocol}"):
+        submitted = submit(db, _submission(agent, out / "submission"), settings.protocol, trusted_code=True)
     table = summarize(pd.concat([to_frame(read_journal(p)) for p in runs.values()], ignore_index=True))
     table["policy"] = table["policy"].map({v: k for k, v in policies.items()})
     pooled = table.groupby("policy")[["sr", "spl", "barn", "collision"]].mean().sort_values("sr", ascending=False)

@@ -40,6 +40,7 @@ from typing import Any
 from leaderboard.errors import StorageError
 from leaderboard.submission import SubmissionManifest
 from metrics.leaderboard_scores import rank_key, sr_interval
+from metrics.state_dirs import data_dir
 
 __all__ = [
     "HEARTBEAT_S",
@@ -136,9 +137,9 @@ def _holder_gone(holder: str, heartbeat_at: float | None, now: float) -> bool:
 
 
 def default_db_path() -> Path:
-    """``$XDG_DATA_HOME/scenebench/leaderboard.sqlite`` (``~/.local/share`` when unset)."""
-    base = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
-    return Path(base) / "scenebench" / "leaderboard.sqlite"
+    """``leaderboard.sqlite`` in :func:`metrics.state_dirs.data_dir`: ``$SCENEBENCH_HOME`` when set, else
+    ``$XDG_DATA_HOME/scenebench`` (``~/.local/share/scenebench``)."""
+    return data_dir() / "leaderboard.sqlite"
 
 
 def hash_token(token: str) -> str:

@@ -41,6 +41,7 @@ import numpy as np
 from tqdm import tqdm
 
 from metrics.similarity import ss_global_many
+from metrics.state_dirs import cache_dir
 from scenegen.errors import SceneGenerationError, ScenegenError
 from scenegen.export import export_scene, load_grid
 from scenegen.families import generate_scene, get_family
@@ -125,12 +126,12 @@ class SimilarityCache:
     """SS_global values on disk, keyed by (train map hash, test map hash, window, stride, angle step).
 
     One JSON object per line (append-only, so concurrent writers at worst repeat work); the default file is
-    ``$XDG_CACHE_HOME/scenebench/ss_global.jsonl`` (``~/.cache`` when unset).
+    ``ss_global.jsonl`` in :func:`metrics.state_dirs.cache_dir` (``$SCENEBENCH_HOME/cache`` when set, else
+    ``$XDG_CACHE_HOME/scenebench``, ``~/.cache/scenebench``).
     """
 
     def __init__(self, path: str | os.PathLike[str] | None = None) -> None:
-        base = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "scenebench"
-        self.path = Path(path) if path is not None else base / "ss_global.jsonl"
+        self.path = Path(path) if path is not None else cache_dir() / "ss_global.jsonl"
         self._values: dict[str, float] = {}
         if self.path.exists():
             for line in self.path.read_text().splitlines():
