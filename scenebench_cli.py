@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from benchmark import cli as benchmark_cli
+from benchmark import plot_cli
 from benchmark.agents import cli as agents_cli
 from leaderboard import cli as leaderboard_cli
 from metrics.errors import ScenebenchError
@@ -48,6 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
     benchmark_cli.register_fit(sub)
     scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)
+    plot_cli.register(sub)
     leaderboard_cli.register(sub)
     agents_cli.register(sub)
     return parser

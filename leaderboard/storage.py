@@ -30,110 +30,30 @@ import json
 import math
 import os
 import secrets
-import socket
 import sqlite3
 import time
 from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from leaderboard.claims import claimant, holder_gone
 from leaderboard.errors import StorageError
+from leaderboard.schema import MIGRATIONS, SCHEMA_VERSION, STATUSES
 from leaderboard.submission import SubmissionManifest
 from metrics.leaderboard_scores import rank_key, sr_interval
 from metrics.state_dirs import data_dir
 
 __all__ = [
-    "HEARTBEAT_S",
-    "LEASE_S",
     "MIGRATIONS",
     "SCHEMA_VERSION",
     "STATUSES",
     "Store",
-    "claimant",
     "default_db_path",
     "hash_token",
     "to_json",
 ]
 
-STATUSES = ("queued", "running", "done", "failed")
-MIGRATIONS: tuple[str, ...] = (
-    """
-    CREATE TABLE submitters(
-        id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, token_hash TEXT NOT NULL UNIQUE, created_at REAL NOT NULL
-    ) STRICT;
-    CREATE TABLE submissions(
-        id INTEGER PRIMARY KEY,
-        submitter_id INTEGER REFERENCES submitters(id),
-        name TEXT NOT NULL, authors TEXT NOT NULL, contact TEXT NOT NULL, policy TEXT NOT NULL,
-        observation TEXT NOT NULL, manifest TEXT NOT NULL, archive BLOB NOT NULL, archive_sha256 TEXT NOT NULL,
-        protocol TEXT NOT NULL,
-        status TEXT NOT NULL CHECK (status IN ('queued', 'running', 'done', 'failed')),
-        reason TEXT NOT NULL DEFAULT '',
-        submitted_at REAL NOT NULL, started_at REAL, finished_at REAL
-    ) STRICT;
-    CREATE INDEX submissions_status ON submissions(status, id);
-    CREATE TABLE evaluations(
-        id INTEGER PRIMARY KEY,
-        submission_id INTEGER NOT NULL UNIQUE REFERENCES submissions(id) ON DELETE CASCADE,
-        protocol TEXT NOT NULL, protocol_spec TEXT NOT NULL, secret_fingerprint TEXT NOT NULL,
-        sandbox TEXT NOT NULL, reference_scene TEXT NOT NULL,
-        sr REAL, spl REAL, barn REAL, collision_rate REAL, mean_time_s REAL, transferability REAL,
-        sr_per_tier TEXT NOT NULL, episodes INTEGER NOT NULL, wall_s REAL NOT NULL, created_at REAL NOT NULL
-    ) STRICT;
-    CREATE TABLE scene_results(
-        evaluation_id INTEGER NOT NULL REFERENCES evaluations(id) ON DELETE CASCADE,
-        scene TEXT NOT NULL, tier TEXT NOT NULL, ss_global REAL, episodes INTEGER NOT NULL,
-        sr REAL, spl REAL, barn REAL, collision_rate REAL,
-        PRIMARY KEY (evaluation_id, scene)
-    ) STRICT;
-    CREATE TABLE episode_results(
-        evaluation_id INTEGER NOT NULL REFERENCES evaluations(id) ON DELETE CASCADE,
-        scene TEXT NOT NULL, episode INTEGER NOT NULL, seed INTEGER NOT NULL, outcome TEXT NOT NULL,
-        time_s REAL, path_length_m REAL, optimal_length_m REAL, spl REAL, barn_score REAL, min_clearance_m REAL,
-        steps INTEGER NOT NULL, error TEXT NOT NULL DEFAULT '',
-        PRIMARY KEY (evaluation_id, scene, episode)
-    ) STRICT;
-    CREATE TABLE similarity_cache(
-        reference TEXT NOT NULL, scene TEXT NOT NULL, params TEXT NOT NULL, ss_global REAL NOT NULL,
-        PRIMARY KEY (reference, scene, params)
-    ) STRICT;
-    """,
-    # 2: claims name their holder (host:pid) and hold a lease renewed while the evaluation runs, so a second
-    # process (a server started while a CLI submit evaluates) re-queues only claims whose holder is gone.
-    """
-    ALTER TABLE submissions ADD COLUMN claimed_by TEXT NOT NULL DEFAULT '';
-    ALTER TABLE submissions ADD COLUMN heartbeat_at REAL;
-    """,
-)
-"""Migration i brings the schema from version i to i + 1."""
-SCHEMA_VERSION = len(MIGRATIONS)
 _SCORES = ("sr", "spl", "barn", "collision_rate", "mean_time_s", "transferability")
-LEASE_S = 60.0
-"""A ``running`` claim whose holder has not renewed it for this long (s) is taken as abandoned: its holder's machine
-died or hung. Holders renew every :data:`HEARTBEAT_S`."""
-HEARTBEAT_S = 10.0
-
-
-def claimant() -> str:
-    """This process as a claim holder: ``host:pid``."""
-    return f"{socket.gethostname()}:{os.getpid()}"
-
-
-def _holder_gone(holder: str, heartbeat_at: float | None, now: float) -> bool:
-    """Whether a ``running`` claim is abandoned: its lease ran out, or its holder was a process of this host that no
-    longer exists (found at once, without waiting for the lease)."""
-    if heartbeat_at is None or now - heartbeat_at > LEASE_S:
-        return True
-    host, _, pid = holder.rpartition(":")
-    if host != socket.gethostname() or not pid.isdigit():
-        return False
-    try:
-        os.kill(int(pid), 0)
-    except ProcessLookupError:
-        return True
-    except PermissionError:  # alive, another user's
-        return False
-    return False
 
 
 def default_db_path() -> Path:
@@ -305,7 +225,7 @@ class Store:
         now = time.time()
         with self.connect(write=True) as conn:
             rows = conn.execute("SELECT id, claimed_by, heartbeat_at FROM submissions WHERE status = 'running'")
-            gone = [r["id"] for r in rows if _holder_gone(r["claimed_by"], r["heartbeat_at"], now)]
+            gone = [r["id"] for r in rows if holder_gone(r["claimed_by"], r["heartbeat_at"], now)]
             conn.executemany(
                 "UPDATE submissions SET status = 'queued', claimed_by = '', heartbeat_at = NULL"
                 " WHERE id = ? AND status = 'running'",

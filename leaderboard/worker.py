@@ -22,9 +22,10 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from leaderboard.claims import HEARTBEAT_S, LEASE_S
 from leaderboard.protocol import get_protocol
 from leaderboard.sandbox import SandboxLimits
-from leaderboard.storage import HEARTBEAT_S, LEASE_S, Store
+from leaderboard.storage import Store
 
 __all__ = ["Evaluator", "Worker", "WorkerPool", "evaluate_in_process", "run_queue"]
 

@@ -1,11 +1,15 @@
 """PNG plots of the report (matplotlib, Agg backend): the paper's Figs. "simulation" and "metrics" and more.
 
 Every function draws from one declared table (the ones :func:`metrics.report.build_tables` returns) and writes one
-PNG; none computes statistics of its own, so a plot shows exactly the numbers of its table.
+PNG; none computes statistics of its own, so a plot shows exactly the numbers of its table. Legends sit outside the
+axes, to their right, so that they hide no data; the saved image is cropped to what was drawn. Policies are named by
+:func:`policy_labels`, which the report's HTML tables share.
 """
 
 from __future__ import annotations
 
+import re
+from collections.abc import Iterable
 from pathlib import Path
 
 import matplotlib
@@ -14,6 +18,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.patches import Patch
+from matplotlib.ticker import MaxNLocator
 
 __all__ = [
     "plot_binned",
@@ -22,16 +28,76 @@ __all__ = [
     "plot_ranking",
     "plot_sr_vs_metrics",
     "plot_sr_vs_ss_local",
+    "policy_labels",
 ]
 
 DPI = 110
+_PATH_SEP = re.compile(r"[\\/]+")
+
+
+def _tail(part: str, depth: int) -> str:
+    """The last ``depth`` folders of a path-like part (``data/agents/a`` -> ``a``); other parts as they are."""
+    if not _PATH_SEP.search(part):
+        return part
+    pieces = [p for p in _PATH_SEP.split(part) if p not in ("", ".")]
+    return "/".join(pieces[-depth:]) if pieces else part
+
+
+def _depth(spec: str) -> int:
+    """The most folders any path-like part of ``spec`` has (how far a label can grow)."""
+    return max((len([p for p in _PATH_SEP.split(part) if p not in ("", ".")]) for part in spec.split(":")
+                if _PATH_SEP.search(part)), default=1)  # fmt: skip
+
+
+def policy_labels(policies: Iterable[str]) -> dict[str, str]:
+    """Short, unambiguous labels of policy ids for plots and tables.
+
+    Every ``:``-separated part of an id that is a path keeps only its last folder: ``td3:data/agents/td3-local-map-a``
+    -> ``td3:td3-local-map-a``, ``/abs/path/to/agent`` -> ``agent``, ``path/to/file.py:make`` -> ``file.py:make``;
+    registered ids (``apf``) and ``module:factory`` ids stay as they are. Ids whose labels would collide keep one
+    more folder at a time until they differ (``td3:runs/a/final``, ``td3:runs/b/final`` -> ``td3:a/final``,
+    ``td3:b/final``), and keep the whole id when no folder tells them apart.
+
+    Args:
+        policies: Policy ids (repeats are fine).
+
+    Returns:
+        ``{policy id: label}``, distinct labels for distinct ids.
+    """
+    ids = sorted({str(p) for p in policies})
+    depth = dict.fromkeys(ids, 1)
+    full: set[str] = set()
+
+    def label(spec: str) -> str:
+        return spec if spec in full else ":".join(_tail(part, depth[spec]) for part in spec.split(":"))
+
+    while True:
+        groups: dict[str, list[str]] = {}
+        for spec in ids:
+            groups.setdefault(label(spec), []).append(spec)
+        clashes = [members for members in groups.values() if len(members) > 1]
+        if not clashes:
+            return {spec: label(spec) for spec in ids}
+        for members in clashes:
+            growing = [m for m in members if m not in full and depth[m] < _depth(m)]
+            for m in growing:
+                depth[m] += 1
+            if not growing:
+                full.update(members)
 
 
 def _save(fig, path: Path) -> Path:
     fig.tight_layout()
-    fig.savefig(path, dpi=DPI)
+    fig.savefig(path, dpi=DPI, bbox_inches="tight")  # a legend outside the axes stays in the picture
     plt.close(fig)
     return path
+
+
+def _outside_legend(ax, **kw) -> None:
+    """The axes' legend right of it, top-aligned (one column up to 16 entries): it hides no data point."""
+    n = len(kw["handles"]) if "handles" in kw else len(ax.get_legend_handles_labels()[0])
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=7, ncol=1 if n <= 16 else 2,
+              **kw)  # fmt: skip
 
 
 def plot_sr_vs_ss_local(points: pd.DataFrame, colour_by: str, path: Path, x: str = "ss_local") -> Path:
@@ -43,16 +109,18 @@ def plot_sr_vs_ss_local(points: pd.DataFrame, colour_by: str, path: Path, x: str
         path: PNG to write.
         x: Predictor column.
     """
-    fig, ax = plt.subplots(figsize=(5.5, 4))
-    cmap = plt.get_cmap("tab20")
-    for i, (key, part) in enumerate(points.groupby(colour_by, sort=True)):
+    fig, ax = plt.subplots(figsize=(7.5, 4))  # the legend takes the right ~2 inches
+    groups = points.groupby(colour_by, sort=True)
+    cmap = plt.get_cmap("tab10" if len(groups) <= 10 else "tab20")  # tab20's pairs look alike for a few keys
+    for i, (key, part) in enumerate(groups):
         err = _interval_err(part)
-        ax.errorbar(part[x], part["sr"], yerr=err, fmt="o", ms=5, capsize=2, color=cmap(i % 20), label=str(key))
+        ax.errorbar(part[x], part["sr"], yerr=err, fmt="o", ms=5, capsize=2, color=cmap(i % cmap.N), label=str(key))
     ax.set_xlabel(x)
     ax.set_ylabel("success rate")
     ax.set_ylim(-0.05, 1.05)
+    ax.xaxis.set_major_locator(MaxNLocator(6))
     ax.invert_xaxis()
-    ax.legend(title=colour_by, fontsize=7, ncol=2, loc="best")
+    _outside_legend(ax, title=colour_by)
     ax.set_title(f"SR vs {x}, by {colour_by}")
     return _save(fig, path)
 
@@ -98,7 +166,8 @@ def plot_sr_vs_metrics(points: pd.DataFrame, path: Path, metrics: tuple[str, ...
         ax.set_xlabel(m)
         ax.set_ylabel("success rate")
         ax.set_ylim(-0.05, 1.05)
-    axes[0][0].legend(fontsize=7)
+    if present:
+        _outside_legend(axes[0][len(present) - 1], title="policy")
     return _save(fig, path)
 
 
@@ -125,11 +194,12 @@ def _interval_err(frame: pd.DataFrame) -> np.ndarray:
 
 def plot_ranking(ranking: pd.DataFrame, path: Path) -> Path:
     """Scenes from easiest to hardest: SR with Wilson interval, coloured by tier."""
-    fig, ax = plt.subplots(figsize=(6, 3.6))
+    fig, ax = plt.subplots(figsize=(7, 3.6))
     colours = {"easy": "tab:green", "medium": "tab:orange", "hard": "tab:red"}
     x = np.arange(len(ranking))
     err = _interval_err(ranking)
     ax.bar(x, ranking["sr"], yerr=err, capsize=3, color=[colours.get(t, "tab:blue") for t in ranking["tier"]])
+    _outside_legend(ax, handles=[Patch(color=c, label=tier) for tier, c in colours.items()], title="tier")
     ax.set_xticks(x, ranking["scene"].astype(str))
     ax.set_ylabel("pooled success rate")
     ax.set_ylim(0, 1.05)

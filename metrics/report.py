@@ -2,8 +2,11 @@
 
 :func:`build_tables` turns three declared tables into every statistic of the report (pure, seeded);
 :func:`write_report` writes them, draws the plots from them (:mod:`metrics.plots`) and renders the HTML, whose
-tables are the same DataFrames formatted with :data:`FLOAT_FORMAT` and whose images are embedded as base64, so
-the file opens anywhere on its own.
+tables are the same DataFrames with numbers rounded by :func:`format_number` and whose images are embedded as base64,
+so the file opens anywhere on its own. The page opens with :func:`summary`, a paragraph saying in words what the fit
+found, then :func:`findings`. Policies given as paths (``td3:data/agents/td3-local-map-a``) appear in the plots and
+HTML tables under the short labels of :func:`metrics.plots.policy_labels` (``td3:td3-local-map-a``), with a key from
+label to policy id; the CSV and Parquet tables keep the ids.
 
 Input tables:
 
@@ -17,6 +20,7 @@ from __future__ import annotations
 
 import base64
 import html
+import math
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -39,11 +43,18 @@ from metrics.stats import (
     tier_of,
 )
 
-__all__ = ["FLOAT_FORMAT", "PLOTS", "SIMILARITY_PREDICTORS", "TABLES", "TIERS", "build_tables", "findings",
-           "write_report"]
+__all__ = [
+    "PLOTS",
+    "SIMILARITY_PREDICTORS",
+    "TABLES",
+    "TIERS",
+    "build_tables",
+    "findings",
+    "format_number",
+    "summary",
+    "write_report",
+]
 
-FLOAT_FORMAT = "{:.6g}"
-"""How the HTML prints floats (6 significant digits); the CSV and Parquet files hold full precision."""
 SIMILARITY_PREDICTORS = ("ss_local", "ss_global", "l1", "l2", "constant_share")
 """Per (policy, scene) predictors of the similarity table (``constant_share``: the share of the policy's local maps
 in the scene with no structure, a measure of openness as the agent saw it)."""
@@ -173,8 +184,10 @@ def _glm_table(ep: pd.DataFrame, predictors: list[str]) -> pd.DataFrame:
 
 def _sure(low: pd.Series, high: pd.Series) -> list[bool]:
     """Whether each interval lies within one tier's band (so the tier does not hang on sampling noise)."""
-    return [bool(np.isfinite(a) and np.isfinite(b) and tier_of(a, TIERS) == tier_of(b, TIERS))
-            for a, b in zip(low, high, strict=True)]
+    return [
+        bool(np.isfinite(a) and np.isfinite(b) and tier_of(a, TIERS) == tier_of(b, TIERS))
+        for a, b in zip(low, high, strict=True)
+    ]
 
 
 def _fitted_ranking(ranking: pd.DataFrame, ep: pd.DataFrame, predictors: list[str], name: str) -> pd.DataFrame:
@@ -194,6 +207,13 @@ def _fitted_ranking(ranking: pd.DataFrame, ep: pd.DataFrame, predictors: list[st
     return out
 
 
+def _interval_words(low: float, high: float) -> str:
+    """Whether an interval excludes 0, in words (an interval with a NaN end is undefined, not "excludes 0")."""
+    if not (math.isfinite(low) and math.isfinite(high)):
+        return "no interval (too few points, or constant values)"
+    return "includes 0" if low <= 0 <= high else "excludes 0"
+
+
 def findings(tables: Mapping[str, pd.DataFrame]) -> list[str]:
     """Plain sentences of what the tables say about SS_local and the best predictor, with their uncertainty."""
     out = []
@@ -202,30 +222,135 @@ def findings(tables: Mapping[str, pd.DataFrame]) -> list[str]:
         g = glm.loc["ss_local"]
         unit = "(policy, scene) points" if "+" in str(g["unit"]) else f"{g['unit']}s"
         trend = "rises" if g["estimate"] > 0 else "falls"
-        verdict = ("the interval includes 0: these data do not show that success depends on SS_local"
-                   if g["includes_zero"] else f"the interval excludes 0: success {trend} with SS_local")
-        out.append(f"GLM slope of SS_local: {g['estimate']:.3g}, 95 % interval [{g['low']:.3g}, {g['high']:.3g}] "
-                   f"(quasi-binomial on {int(g['n_units'])} {unit} as units, {int(g['n_groups'])} scenes, dispersion "
-                   f"{g['dispersion']:.3g}, t with {g['df']:.0f} df); {verdict}. The episode-level interval, which "
-                   f"ignores scene-level variation, would be [{g['episode_low']:.3g}, {g['episode_high']:.3g}].")
+        verdict = (
+            "the interval includes 0: these data do not show that success depends on SS_local"
+            if g["includes_zero"]
+            else f"the interval excludes 0: success {trend} with SS_local"
+        )
+        out.append(
+            f"GLM slope of SS_local: {g['estimate']:.3g}, 95 % interval [{g['low']:.3g}, {g['high']:.3g}] "
+            f"(quasi-binomial on {int(g['n_units'])} {unit} as units, {int(g['n_groups'])} scenes, dispersion "
+            f"{g['dispersion']:.3g}, t with {g['df']:.0f} df); {verdict}. The episode-level interval, which "
+            f"ignores scene-level variation, would be [{g['episode_low']:.3g}, {g['episode_high']:.3g}]."
+        )
     corr = tables["correlations"]
     for _, r in corr[corr["predictor"] == "ss_local"].iterrows():
-        zero = r["spearman_low"] <= 0 <= r["spearman_high"]
         out.append(f"Spearman of SR with SS_local: {r['spearman']:.3g} [{r['spearman_low']:.3g}, "
                    f"{r['spearman_high']:.3g}] over {int(r['n'])} points in {int(r['n_groups'])} scenes (scenes "
-                   f"resampled); {'includes 0' if zero else 'excludes 0'}.")  # fmt: skip
+                   f"resampled); {_interval_words(r['spearman_low'], r['spearman_high'])}.")  # fmt: skip
     comp = tables["comparison"]
     if not comp.empty:
         b = comp.iloc[0]
-        zero = b["cv_spearman_low"] <= 0 <= b["cv_spearman_high"]
+        words = _interval_words(b["cv_spearman_low"], b["cv_spearman_high"])
         out.append(f"Best predictor set under leave-one-scene-out: {b['predictor']} (CV deviance explained "
                    f"{b['cv_deviance_explained']:.3g}, CV Spearman {b['cv_spearman']:.3g} [{b['cv_spearman_low']:.3g}, "
-                   f"{b['cv_spearman_high']:.3g}], {'includes 0' if zero else 'excludes 0'}).")  # fmt: skip
+                   f"{b['cv_spearman_high']:.3g}], {words}).")  # fmt: skip
     return out
 
 
-def _draw(tables: Mapping[str, pd.DataFrame], out: Path) -> dict[str, Path]:
-    p = tables["points"]
+MAIN_PREDICTORS = ("ss_local", "ss_global")
+"""The paper's predictors, which :func:`summary` always reports (when the fit had them)."""
+
+
+def _spearman_sentence(r: pd.Series) -> str:
+    """One predictor's Spearman correlation with SR, its CI and what the CI says, in words."""
+    name = {"ss_local": "SS_local", "ss_global": "SS_global"}.get(str(r["predictor"]), str(r["predictor"]))
+    where = f"{int(r['n'])} points in {int(r['n_groups'])} scenes"
+    if not math.isfinite(r["spearman"]):
+        return f"The rank correlation of success rate with {name} is undefined ({where})."
+    head = f"{name}: Spearman correlation with success rate {r['spearman']:.3f}"
+    words = _interval_words(r["spearman_low"], r["spearman_high"])
+    if words == "excludes 0":
+        meaning = f"success {'rises' if r['spearman'] > 0 else 'falls'} with {name} in these data"
+    elif words == "includes 0":
+        meaning = f"these data do not show that success depends on {name}"
+    else:
+        return f"{head} ({where}); it has {words}."
+    ci = f"[{r['spearman_low']:.3f}, {r['spearman_high']:.3f}]"
+    return f"{head}, 95 % CI {ci} ({where}, scenes resampled): the interval {words}, so {meaning}."
+
+
+def summary(tables: Mapping[str, pd.DataFrame]) -> str:
+    """One paragraph in plain words of what the fit found: how much data, the Spearman correlation of success rate
+    with each of :data:`MAIN_PREDICTORS` with its 95 % CI, whether the CI excludes 0 and over how many scenes, and
+    the best predictor set under leave-one-scene-out cross-validation (with its own Spearman when it is one
+    predictor).
+
+    Args:
+        tables: Output of :func:`build_tables`.
+    """
+    points = tables["points"]
+    n_scenes, n_policies = points["scene"].nunique(), points["policy"].nunique()
+    episodes = int(points["n"].sum()) if "n" in points else 0
+    parts = [f"The fit pools {episodes} episodes of {n_policies} {'policy' if n_policies == 1 else 'policies'} in "
+             f"{n_scenes} scenes, {len(points)} (policy, scene) points."]  # fmt: skip
+    corr = tables["correlations"]
+    by_name = {str(r["predictor"]): r for _, r in corr.iterrows()}
+    for name in MAIN_PREDICTORS:
+        if name in by_name:
+            parts.append(_spearman_sentence(by_name[name]))
+    if "ss_local" not in by_name:
+        parts.append("SS_local does not vary across the points, so no correlation with it can be measured.")
+    comp = tables["comparison"]
+    if not comp.empty:
+        b = comp.iloc[0]
+        words = _interval_words(b["cv_spearman_low"], b["cv_spearman_high"])
+        explained = b["cv_deviance_explained"]
+        worse = " (below 0: it predicts held-out scenes worse than the pooled success rate)" if explained < 0 else ""
+        ci = "" if "interval" in words else f", 95 % CI [{b['cv_spearman_low']:.3f}, {b['cv_spearman_high']:.3f}]"
+        parts.append(f"The best predictor under leave-one-scene-out cross-validation is {b['predictor']}: it explains "
+                     f"{100 * explained:.1f} % of the held-out deviance{worse}, and its held-out predictions rank the "
+                     f"points with Spearman {b['cv_spearman']:.3f}{ci} ({words}).")  # fmt: skip
+        best = str(b["predictor"])
+        if best in by_name and best not in MAIN_PREDICTORS:
+            parts.append(_spearman_sentence(by_name[best]))
+    return " ".join(parts)
+
+
+def format_number(value: object, integral: bool = False) -> str:
+    """How the HTML tables print a value: integers as integers, other numbers to 3 decimals (3 significant digits in
+    e-notation below 0.001, so a small p-value does not read 0.000), NaN as ``NaN``, text as it is.
+
+    Args:
+        value: A table cell.
+        integral: Print a float as an integer (its column holds only whole numbers: counts, ranks, df).
+    """
+    if isinstance(value, bool | np.bool_) or not isinstance(value, int | float | np.integer | np.floating):
+        return str(value)
+    if isinstance(value, int | np.integer):
+        return str(int(value))
+    v = float(value)
+    if math.isnan(v):
+        return "NaN"
+    if math.isinf(v):
+        return "inf" if v > 0 else "-inf"
+    if integral:
+        return str(int(v))
+    if v != 0 and abs(v) < 1e-3:
+        return f"{v:.2e}"
+    return f"{v:.3f}"
+
+
+def _display_frame(frame: pd.DataFrame, labels: Mapping[str, str]) -> pd.DataFrame:
+    """The table as the HTML shows it: rounded numbers (:func:`format_number`), policies under their labels."""
+    out = pd.DataFrame(index=frame.index)
+    for col in frame.columns:
+        values = frame[col]
+        if col == "policy":
+            out[col] = [labels.get(str(v), str(v)) for v in values]
+            continue
+        integral = False
+        if pd.api.types.is_float_dtype(values):
+            finite = values.to_numpy(dtype=np.float64)
+            finite = finite[np.isfinite(finite)]
+            whole = bool(np.all(finite == np.round(finite))) and bool(np.all(np.abs(finite) < 2**53))
+            integral = len(finite) > 0 and whole
+        out[col] = [format_number(v, integral) for v in values]
+    return out
+
+
+def _draw(tables: Mapping[str, pd.DataFrame], out: Path, labels: Mapping[str, str]) -> dict[str, Path]:
+    p = tables["points"].assign(policy=lambda f: [labels.get(str(v), str(v)) for v in f["policy"]])
     files = {
         "sr_vs_ss_local_by_policy": plots.plot_sr_vs_ss_local(p, "policy", out / "sr_vs_ss_local_by_policy.png"),
         "sr_vs_ss_local_by_scene": plots.plot_sr_vs_ss_local(p, "scene", out / "sr_vs_ss_local_by_scene.png"),
@@ -238,13 +363,15 @@ def _draw(tables: Mapping[str, pd.DataFrame], out: Path) -> dict[str, Path]:
     return files
 
 
-def _html_table(frame: pd.DataFrame, name: str) -> str:
-    return frame.to_html(index=False, float_format=FLOAT_FORMAT.format, na_rep="NaN", border=0,
-                         classes="tbl", table_id=f"table-{name}")  # fmt: skip
+def _html_table(frame: pd.DataFrame, name: str, labels: Mapping[str, str]) -> str:
+    return _display_frame(frame, labels).to_html(index=False, border=0, classes="tbl", table_id=f"table-{name}")
 
 
 def write_report(tables: Mapping[str, pd.DataFrame], out: str | Path, title: str = "scenebench fit") -> Path:
     """Writes ``out/tables/<name>.csv|.parquet``, ``out/<plot>.png`` and ``out/report.html``; returns the HTML path.
+
+    The page: the :func:`summary` paragraph, the :func:`findings`, the plots, a key from policy label to policy id
+    (when a label differs from its id), then every table with numbers rounded by :func:`format_number`.
 
     Args:
         tables: Output of :func:`build_tables`.
@@ -257,14 +384,17 @@ def write_report(tables: Mapping[str, pd.DataFrame], out: str | Path, title: str
         frame = tables[name]
         frame.to_csv(out / "tables" / f"{name}.csv", index=False)
         frame.to_parquet(out / "tables" / f"{name}.parquet", index=False)
-    files = _draw(tables, out)
+    labels = plots.policy_labels(p for name in TABLES if "policy" in tables[name] for p in tables[name]["policy"])
+    files = _draw(tables, out, labels)
     parts = [
         "<!doctype html><html><head><meta charset='utf-8'>",
         f"<title>{html.escape(title)}</title>",
         "<style>body{font-family:sans-serif;margin:2em;max-width:1200px}"
         ".tbl{border-collapse:collapse;font-size:12px}.tbl td,.tbl th{padding:2px 6px;border-bottom:1px solid #ddd}"
+        "#summary{font-size:15px;line-height:1.45;background:#f4f6f8;padding:0.8em 1em;border-radius:4px}"
         "img{max-width:100%}</style></head><body>",
         f"<h1>{html.escape(title)}</h1>",
+        f"<p id='summary'>{html.escape(summary(tables))}</p>",
         "<h2>findings</h2><ul id='findings'>",
         *[f"<li>{html.escape(line)}</li>" for line in findings(tables)],
         "</ul>",
@@ -273,9 +403,13 @@ def write_report(tables: Mapping[str, pd.DataFrame], out: str | Path, title: str
         data = base64.b64encode(files[stem].read_bytes()).decode()
         parts.append(f"<figure id='plot-{stem}'><img alt='{stem}' src='data:image/png;base64,{data}'>"
                      f"<figcaption>{html.escape(caption)}</figcaption></figure>")  # fmt: skip
+    if any(label != spec for spec, label in labels.items()):
+        key = pd.DataFrame({"label": list(labels.values()), "policy": list(labels)})
+        parts.append("<h2>policies</h2>")
+        parts.append(key.to_html(index=False, border=0, classes="tbl", table_id="policy-labels"))
     for name in TABLES:
         parts.append(f"<h2>{name}</h2>")
-        parts.append(_html_table(tables[name], name))
+        parts.append(_html_table(tables[name], name, labels))
     parts.append("</body></html>")
     path = out / "report.html"
     path.write_text("\n".join(parts), encoding="utf-8")

@@ -110,7 +110,12 @@ def _cmd_suite_show(args: argparse.Namespace) -> int:
     if args.png:
         suite = load_suite(args.name, args.root)
         entries = suite.scenes[: args.limit]
-        write_montage(args.png, [e.map().grid for e in entries], [f"{e.id} {e.spec.family}" for e in entries])
+        maps = [e.map() for e in entries]
+        markers = [{"start": [m.world_to_cell(*ep.start[:2]) for ep in e.episodes()],
+                    "goal": [m.world_to_cell(*ep.goal) for ep in e.episodes()]}
+                   for m, e in zip(maps, entries, strict=True)]  # fmt: skip
+        write_montage(args.png, [m.grid for m in maps], [f"{e.id} {e.spec.family}" for e in entries], scale=2,
+                      markers=markers)  # fmt: skip
         print(f"wrote {args.png}")
     return 0
 
@@ -392,6 +397,8 @@ def register_curriculum(sub: argparse._SubParsersAction) -> None:
     cur.add_argument("--budget", type=int, default=5, help="training scenes to pick in cover mode")
     cur.add_argument("--objective", choices=("mean", "worst"), default="mean")
     cur.add_argument("--seed", type=int, default=0, help="seed of the random baseline in cover mode")
-    cur.add_argument("--cache", default=None, help="SS_global cache file (default ~/.cache/scenebench/ss_global.jsonl)")
+    cur.add_argument("--cache", default=None,
+                     help="SS_global cache file (default $SCENEBENCH_HOME/cache/ss_global.jsonl, else "
+                          "~/.cache/scenebench/ss_global.jsonl)")  # fmt: skip
     cur.add_argument("--out", required=True, help="curriculum.json to write")
     cur.set_defaults(func=_cmd_curriculum)

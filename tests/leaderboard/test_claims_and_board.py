@@ -16,8 +16,9 @@ import httpx
 import pytest
 from fastapi.testclient import TestClient
 
+from leaderboard.claims import LEASE_S, claimant
 from leaderboard.errors import ProtocolError, SubmissionError
-from leaderboard.storage import LEASE_S, Store, claimant
+from leaderboard.storage import Store
 from leaderboard.submission import parse_manifest
 from leaderboard.template import init_submission
 from leaderboard.web import SCORE_HELP, create_app
