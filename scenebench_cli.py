@@ -46,6 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     similarity = scenegen_cli.register_similarity(sub)
     benchmark_cli.register_similarity_run(similarity)
     benchmark_cli.register_ss_train(similarity)
+    benchmark_cli.register_similarity_maps(similarity)
     benchmark_cli.register_fit(sub)
     scenegen_cli.register_curriculum(sub)
     benchmark_cli.register(sub)

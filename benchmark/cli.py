@@ -19,7 +19,7 @@ if TYPE_CHECKING:
 # The handlers import the runner, the analysis and pandas themselves: those pull in torch, PyBullet and scipy
 # (~6 s), which `scenebench --help` or `suite list` must not pay for.
 
-__all__ = ["register", "register_fit", "register_similarity_run", "register_ss_train"]
+__all__ = ["register", "register_fit", "register_similarity_maps", "register_similarity_run", "register_ss_train"]
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -192,6 +192,43 @@ def _cmd_ss_train(args: argparse.Namespace) -> int:
           f"validation SR {record['validation_sr']:.3f}")  # fmt: skip
     print(f"wrote {Path(args.agent_dir) / 'ss_train.json'}")
     return 0
+
+
+def _cmd_similarity_maps(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from benchmark.analysis import AnalysisError, local_obstacle_maps
+
+    files: list[Path] = []
+    for given in map(Path, args.logs):
+        files += sorted(given.rglob("*.mcap")) if given.is_dir() else [given]
+    if not files:
+        raise AnalysisError(f"{' '.join(args.logs)!r} holds no .mcap episode log; give the logs of a `scenebench run`")
+    parts = [local_obstacle_maps(f, spacing=args.spacing) for f in files]
+    maps = np.concatenate(parts) if parts else np.zeros((0, 60, 60), np.uint8)
+    episode = np.concatenate([np.full(len(m), i, np.int64) for i, m in enumerate(parts)])
+    out = Path(args.out)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        np.savez_compressed(out, maps=maps, episode=episode, files=np.array([str(f) for f in files]))
+    except OSError as err:
+        raise AnalysisError(f"cannot write --out {args.out!r} ({err.strerror}); give a writable path") from None
+    print(f"wrote {out}: {len(maps)} local obstacle maps {maps.shape[1:]} of {len(files)} episode(s), one every "
+          f"{args.spacing:g} m travelled")  # fmt: skip
+    return 0
+
+
+def register_similarity_maps(similarity_subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``similarity maps LOG... --out FILE.npz``: the local obstacle maps M_o of episode logs, sampled as
+    ``similarity run`` samples them, in the form ``similarity local`` reads."""
+    p = similarity_subparsers.add_parser(
+        "maps", help="local obstacle maps (M_o) of episode logs, as the .npz that `similarity local` reads"
+    )
+    p.add_argument("logs", nargs="+", help="episode logs (.mcap) or folders holding them (a run's mcap/ folder)")
+    p.add_argument("--out", required=True, help=".npz to write: maps (N, 60, 60) uint8, episode (N,), files")
+    p.add_argument("--spacing", type=float, default=0.25, help="metres travelled between maps (default 0.25)")
+    p.set_defaults(func=_cmd_similarity_maps)
+    return p
 
 
 def register_ss_train(similarity_subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:

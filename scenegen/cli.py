@@ -244,8 +244,11 @@ def _cmd_similarity_local(args: argparse.Namespace) -> int:
 
     grid = load_grid(args.train_map)
     maps = _load_array(args.local_maps, key="maps")
+    if maps.ndim == 4 and maps.shape[1] == 3:  # logged local maps [M_o, M_p, M_g]: Eq. 14 matches M_o
+        maps = maps[:, 0]
     if maps.ndim != 3:
-        raise MetricsError(f"{args.local_maps}: 'maps' must have shape (N, 60, 60), got {maps.shape}")
+        raise MetricsError(f"{args.local_maps}: 'maps' must have shape (N, 60, 60) (or (N, 3, 60, 60), logged maps "
+                           f"whose obstacle channel is used), got {maps.shape}")  # fmt: skip
     weights = None
     if args.weights is not None:
         if args.n_max is None:
@@ -311,7 +314,8 @@ def register_similarity(sub: argparse._SubParsersAction) -> argparse._SubParsers
     glob.set_defaults(func=_cmd_similarity_global)
     loc = sim.add_parser("local", help="SS of local obstacle maps against a training map (Eq. 14)")
     loc.add_argument("train_map", help="training scene's occupancy map (YAML, PNG/PGM, scene folder or JSON)")
-    loc.add_argument("local_maps", help=".npz with an array 'maps' of shape (N, 60, 60), 1 = obstacle")
+    loc.add_argument("local_maps", help=".npz with an array 'maps' of shape (N, 60, 60), 1 = obstacle (`scenebench "
+                     "similarity maps LOG.mcap --out FILE.npz` writes one from episode logs)")  # fmt: skip
     loc.add_argument("--style", choices=("outline", "filled"), default="outline", help="global obstacle map style")
     loc.add_argument("--weights", default=None, help="visit counts COUNTS.npy of the training map's shape (Eq. 13)")
     loc.add_argument("--n-max", type=float, default=None, help="N_max of Eq. 13")

@@ -247,3 +247,29 @@ def _parser() -> argparse.ArgumentParser:
     register_similarity_run(register_similarity(sub))
     register_fit(sub)
     return parser
+
+
+def test_similarity_maps_exports_what_similarity_local_reads(tiny_run, tmp_path, capsys) -> None:
+    from scenebench_cli import main
+
+    out = tmp_path / "maps.npz"
+    assert main(["similarity", "maps", str(tiny_run / "mcap"), "--out", str(out)]) == 0
+    saved = np.load(out)
+    files = sorted((tiny_run / "mcap").rglob("*.mcap"))
+    assert list(saved["files"]) == [str(f) for f in files]
+    for i, f in enumerate(files):  # every episode's M_o at the steps one every 0.25 m, as similarity run takes them
+        mine = saved["maps"][saved["episode"] == i]
+        assert len(mine) == len(sample_steps(read_episode(f).poses, 0.25))
+        np.testing.assert_array_equal(mine, local_obstacle_maps(f, spacing=0.25))
+    capsys.readouterr()
+    a = DATA_DIR / "suites" / "paper12-v0" / "scenes" / "a"
+    assert main(["similarity", "local", str(a), str(out), "--json"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    expected = ss_score(global_obstacle_map(np.asarray(load_suite("paper12-v0").scene("a").map().grid)), saved["maps"],
+                        degenerate="skip")  # fmt: skip
+    assert got["n_maps"] == len(saved["maps"]) and got["ss"] == pytest.approx(expected.score, abs=1e-12)
+    (tmp_path / "empty").mkdir()
+    assert main(["similarity", "maps", str(tmp_path / "empty"), "--out", str(out)]) == 2
+    assert "holds no .mcap episode log" in capsys.readouterr().err
+    assert main(["similarity", "maps", str(tmp_path / "missing.mcap"), "--out", str(out)]) == 2
+    assert "missing.mcap: cannot open the episode log" in capsys.readouterr().err
