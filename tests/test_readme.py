@@ -30,7 +30,10 @@ SKIP = {
 SMALL: list[tuple[str, str, str]] = [
     (r"(suite build procedural-v0 --root runs/suites)", r"\1 --scenes train-000,test-000", "2 of 300 scenes"),
     (r"(run --suite runs/suites/barn-v0 .*)$", r"\1 --scenes world_000,world_001", "2 of BARN's 300 worlds"),
-    (r"(run --suite paper12-v0 --episodes) 10\b", r"\1 1", "1 of 10 episodes per scene"),
+    (r"(run --suite paper12-v0 --episodes) 10 (--policy apf)", r"\1 1 \2", "1 of 10 episodes per scene"),
+    (r"(run --suite paper12-v0 --episodes) 10 (--policy dwa .*)$", r"\1 1 \2 --scenes a,e,j",
+     "DWA is slow: 3 scenes x 1 episode"),
+    (r"(similarity run runs/(apf|dwa) --train-scene paper12-v0/a)", r"\1 --angle-step 10", "36 of 360 rotations"),
     (r"(--policy dqn:data/agents/dqn-local-map-a --out runs/heldout)", r"\1 --episodes 2", "2 of 20 episodes"),
     (r"(train \w+ .*?)--steps 200000", r"\1--steps 300 --checkpoint-every 150", "300 steps, not 200,000"),
     (r"(train \w+ --preset fast --out runs/fast-\w+)", r"\1 --steps 300", "300 steps, not 600,000"),
@@ -42,7 +45,8 @@ SMALL: list[tuple[str, str, str]] = [
     (r"(leaderboard submit my_submission/) --protocol leaderboard-dev-v1", r"\1 --protocol leaderboard-smoke-v0",
      "the 1-episode smoke protocol, not 120 episodes"),
     (r"--pool procedural-v0:train", "--pool runs/clutter", "the 10 scenes made above, not 200"),
-    (r"--cover procedural-v0:test --budget 8", "--cover runs/clutter --budget 2", "10 x 10 values, not 200 x 50"),
+    (r"--cover procedural-v0:test --budget 8", "--cover runs/suites/procedural-v0/scenes --budget 2",
+     "the 2 scenes built above: 10 x 2 values, not 200 x 50"),
     (r"(--target-similarity 0\.5:0\.6) --count 5", r"\1 --count 1", "1 scene, not 5"),
 ]
 # fmt: on
