@@ -98,7 +98,8 @@ class Protocol:
         """One line for people: what a submission runs under this protocol."""
         hidden = ("which episodes run is drawn from the operator's secret" if self.needs_secret
                   else "public episodes, reproducible locally")  # fmt: skip
-        return (f"{self.suite} {self.split} split: {len(self.scenes)} scenes x {self.episodes_per_scene} episodes, "
+        n, k = len(self.scenes), self.episodes_per_scene
+        return (f"{self.suite} {self.split} split: {n} scene{'s' * (n != 1)} x {k} episode{'s' * (k != 1)}, "
                 f"{self.time_limit_s:g} s per episode, {hidden}; transferability against {self.reference_scene}")
 
     def spec_dict(self) -> dict[str, Any]:
