@@ -161,6 +161,11 @@ def evaluate_submission(
             _PROBES[key] = probe_sandbox(work / "probe", limits, hide, trusted_code)
         sandbox = _PROBES[key]
         tasks = protocol.tasks(suite, secret, manifest.policy, work / "run")
+        reference = protocol.reference_scene
+        if manifest.training_scene and manifest.training_scene in {s.id for s in suite.scenes}:
+            reference = manifest.training_scene
+        # before the episodes: it does not depend on the policy, and after them it would eat into max_wall_s
+        ss = scene_similarities(store, protocol, suite, reference)
         try:
             policy = SandboxedPolicy(manifest.policy, folder, limits, protocol.step_timeout_s,
                                      protocol.start_timeout_s, hide, trusted_code,
@@ -176,10 +181,6 @@ def evaluate_submission(
                 f" {manifest.observation!r}"
             )
         rows = _run_episodes(policy, tasks, start + protocol.max_wall_s)
-        reference = protocol.reference_scene
-        if manifest.training_scene and manifest.training_scene in {s.id for s in suite.scenes}:
-            reference = manifest.training_scene
-        ss = scene_similarities(store, protocol, suite, reference)
         tiers = {s: protocol.tier(suite, s) for s in protocol.scenes}
         scores = aggregate(rows, tiers, ss)
         record = {

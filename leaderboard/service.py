@@ -6,6 +6,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+from leaderboard.claims import claimant
 from leaderboard.errors import ProtocolError
 from leaderboard.protocol import SECRET_ENV, SECRET_FILE_ENV, get_protocol, load_secret
 from leaderboard.sandbox import isolation
@@ -23,8 +24,8 @@ def submit(db: Path, path: Path, protocol: str | None = None, evaluate: bool = T
     Args:
         db: The database.
         path: Submission folder or ``.tar.gz``.
-        protocol: Protocol to evaluate it under; default ``leaderboard-v1`` where the operator secret is set, else
-            the public ``leaderboard-dev-v1``.
+        protocol: Protocol to evaluate it under; default ``leaderboard-v1`` when queued or where the operator secret
+            is set, else (evaluating here without a secret) the public ``leaderboard-dev-v1``.
         evaluate: Evaluate now (else only queue it).
         trusted_code: Evaluate even where no sandbox isolates the policy (code you trust; the record says so).
 
@@ -33,8 +34,8 @@ def submit(db: Path, path: Path, protocol: str | None = None, evaluate: bool = T
         ProtocolError: ``evaluate`` under a protocol of hidden episodes without the operator secret.
         SandboxUnavailable: ``evaluate`` where no sandbox isolates, without ``trusted_code`` (nothing is stored).
     """
-    secret = load_secret()
-    chosen = get_protocol(protocol or ("leaderboard-v1" if secret else "leaderboard-dev-v1"))
+    secret = load_secret() if evaluate else None  # a queued submission is evaluated by a server, with its secret
+    chosen = get_protocol(protocol or ("leaderboard-v1" if secret or not evaluate else "leaderboard-dev-v1"))
     protocol = chosen.name  # the registered id, whatever spelling was given
     if evaluate and chosen.needs_secret and not secret:  # refused before anything is stored or run
         raise ProtocolError(
@@ -47,7 +48,12 @@ def submit(db: Path, path: Path, protocol: str | None = None, evaluate: bool = T
     store = Store(db)
     with tempfile.TemporaryDirectory(prefix="scenebench-submit-") as scratch:
         data, manifest = read_submission(path, Path(scratch))
-    sid = store.add_submission(manifest, data, protocol)
-    if evaluate and store.claim(sid):
-        evaluate_in_process(store, sid, secret, trusted_code=trusted_code)
+    # stored already claimed by this process when evaluating now, so a running server's worker cannot take it first
+    sid = store.add_submission(manifest, data, protocol, claim=evaluate)
+    if evaluate:
+        try:
+            evaluate_in_process(store, sid, secret, trusted_code=trusted_code)
+        except BaseException as err:  # Ctrl-C or a crash: end it failed now rather than leave it running
+            store.fail(sid, f"the evaluation was interrupted ({type(err).__name__})", holder=claimant())
+            raise
     return store.submission(sid)

@@ -178,21 +178,34 @@ class Store:
 
     # -- submissions -----------------------------------------------------------------------------------------
     def add_submission(self, manifest: SubmissionManifest, archive: bytes, protocol: str,
-                       submitter_id: int | None = None) -> int:  # fmt: skip
-        """Stores a validated submission as ``queued``; returns its id."""
+                       submitter_id: int | None = None, claim: bool = False) -> int:  # fmt: skip
+        """Stores a validated submission as ``queued``, or with ``claim`` as ``running`` and held by this process
+        in the same statement (a CLI ``submit`` that evaluates it now: no server's worker can take it first);
+        returns its id."""
+        now = time.time()
+        status, holder, heartbeat = ("running", claimant(), now) if claim else ("queued", "", None)
         with self.connect(write=True) as conn:
             cur = conn.execute(
                 "INSERT INTO submissions(submitter_id, name, authors, contact, policy, observation, manifest, archive,"
-                " archive_sha256, protocol, status, submitted_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'queued', ?)",
+                " archive_sha256, protocol, status, submitted_at, started_at, claimed_by, heartbeat_at)"
+                " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                 (submitter_id, manifest.name, json.dumps(list(manifest.authors)), manifest.contact, manifest.policy,
                  manifest.observation, json.dumps(manifest.as_dict()), archive, hashlib.sha256(archive).hexdigest(),
-                 protocol, time.time()),
+                 protocol, status, now, now if claim else None, holder, heartbeat),
             )  # fmt: skip
             return int(cur.lastrowid or 0)
 
-    def claim_next(self) -> int | None:
-        """Marks the oldest queued submission ``running`` and returns its id (atomic across processes)."""
-        return self._claim("(SELECT id FROM submissions WHERE status = 'queued' ORDER BY id LIMIT 1)", ())
+    def claim_next(self, protocols: Sequence[str] | None = None) -> int | None:
+        """Marks the oldest queued submission ``running`` and returns its id (atomic across processes); with
+        ``protocols``, only one of those (a server without the operator secret leaves hidden protocols queued for
+        one that has it)."""
+        if protocols is None:
+            return self._claim("(SELECT id FROM submissions WHERE status = 'queued' ORDER BY id LIMIT 1)", ())
+        if not protocols:
+            return None
+        marks = ", ".join("?" * len(protocols))
+        return self._claim(f"(SELECT id FROM submissions WHERE status = 'queued' AND protocol IN ({marks}) ORDER BY id"
+                           " LIMIT 1)", tuple(protocols))  # fmt: skip
 
     def claim(self, submission_id: int) -> bool:
         """Marks submission ``submission_id`` ``running`` if it is still queued; whether this call claimed it (atomic
@@ -242,12 +255,19 @@ class Store:
             raise StorageError(f"no submission {submission_id}")
         return bytes(row["archive"]), json.loads(row["manifest"]), str(row["protocol"])
 
-    def fail(self, submission_id: int, reason: str) -> None:
+    def fail(self, submission_id: int, reason: str, holder: str | None = None) -> bool:
         """Marks a submission ``failed`` with its reason (never one already ``done``: a late duplicate evaluation
-        cannot undo a finished one)."""
+        cannot undo a finished one); with ``holder``, only while that :func:`~leaderboard.claims.claimant` still
+        holds it running (a holder whose claim was re-queued and taken by another does not fail the other's
+        evaluation). Whether it was marked."""
+        query = "UPDATE submissions SET status = 'failed', reason = ?, finished_at = ? WHERE id = ?"
+        query += " AND status != 'done'"
+        params: tuple[Any, ...] = (reason[:4000], time.time(), submission_id)
+        if holder is not None:
+            query += " AND status = 'running' AND claimed_by = ?"
+            params += (holder,)
         with self.connect(write=True) as conn:
-            conn.execute("UPDATE submissions SET status = 'failed', reason = ?, finished_at = ? WHERE id = ?"
-                         " AND status != 'done'", (reason[:4000], time.time(), submission_id))  # fmt: skip
+            return conn.execute(query, params).rowcount == 1
 
     def finish(self, submission_id: int, evaluation: Mapping[str, Any], scenes: Sequence[Mapping[str, Any]],
                episodes: Sequence[Mapping[str, Any]]) -> int:  # fmt: skip
@@ -370,8 +390,12 @@ class Store:
         with self.connect() as conn:
             rows = [dict(r) for r in conn.execute(query, args)]
             scene_sr: dict[int, list[float]] = {}
-            for row in conn.execute("SELECT evaluation_id, sr FROM scene_results ORDER BY evaluation_id, rowid"):
-                scene_sr.setdefault(row["evaluation_id"], []).append(_nan(row["sr"]))
+            ids = [r["evaluation_id"] for r in rows]
+            for start in range(0, len(ids), 500):  # only the boards shown; SQLite caps the parameters per statement
+                chunk = ids[start : start + 500]
+                for row in conn.execute(f"SELECT evaluation_id, sr FROM scene_results WHERE evaluation_id IN"
+                                        f" ({', '.join('?' * len(chunk))}) ORDER BY evaluation_id, rowid", chunk):
+                    scene_sr.setdefault(row["evaluation_id"], []).append(_nan(row["sr"]))  # fmt: skip
         for r in rows:
             r["sr_low"], r["sr_high"] = sr_interval(scene_sr.pop(r.pop("evaluation_id"), []))
             r["authors"] = json.loads(r["authors"])

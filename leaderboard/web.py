@@ -44,7 +44,8 @@ _CSP = ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self'
 _CSS = """body{font-family:sans-serif;margin:2em;max-width:72em}table{border-collapse:collapse}
 td,th{border:1px solid #ccc;padding:.3em .6em;text-align:right}th{cursor:pointer;background:#eee}
 td.l,th.l{text-align:left}.failed{color:#b00}.done{color:#070}"""
-_JS = """document.querySelectorAll('table.sortable th').forEach((th, i) => th.addEventListener('click', () => {
+_JS = """document.querySelectorAll('table.sortable th').forEach(th => th.addEventListener('click', () => {
+  const i = th.cellIndex;  // the column within this table (a page holds one board per protocol)
   const body = th.closest('table').tBodies[0], rows = Array.from(body.rows);
   const asc = th.dataset.dir !== 'asc'; th.dataset.dir = asc ? 'asc' : 'desc';
   const val = r => { const t = r.cells[i].textContent.trim(), n = parseFloat(t); return isNaN(n) ? t : n; };
@@ -176,6 +177,12 @@ def _isolation(name: str) -> str:
     return _e(name)
 
 
+def _protocol_order() -> list[str]:
+    """Protocol ids for display: the ranked ``leaderboard-v1`` first, then the other public ones, then the rest."""
+    public = set(PROTOCOLS.ids("public"))
+    return sorted(PROTOCOLS.ids(), key=lambda p: (p != "leaderboard-v1", p not in public, p))
+
+
 def create_app(db: str | Path, secret: bytes | None = None, default_protocol: str | None = None,
                worker: bool = True, poll_s: float = 1.0, trusted_code: bool = False,
                evaluators: int = 1) -> FastAPI:  # fmt: skip
@@ -213,7 +220,8 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     @contextlib.asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         if worker:
-            app.state.worker = WorkerPool(store, evaluators, secret=secret, poll_s=poll_s, trusted_code=trusted_code)
+            app.state.worker = WorkerPool(store, evaluators, secret=secret, poll_s=poll_s, trusted_code=trusted_code,
+                                          protocols=None if secret else runnable)  # fmt: skip
             app.state.worker.start()
         yield
         if app.state.worker is not None:
@@ -297,7 +305,7 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
         cols = ("rank", "name", "authors", "SR [95 % CI]", "SPL", "BARN", "collision", "mean time s",
                 "transferability", "episodes", "sandbox")  # fmt: skip
         head = "".join(f'<th class="{"l" if c in ("name", "authors") else ""}">{_e(c)}</th>' for c in cols)
-        known = list(PROTOCOLS.ids())
+        known = _protocol_order()
         order = sorted({r["protocol"] for r in rows}, key=lambda p: (known.index(p) if p in known else len(known), p))
         boards = []
         for name in order:
@@ -380,7 +388,7 @@ def create_app(db: str | Path, secret: bytes | None = None, default_protocol: st
     def _form(message: str = "") -> HTMLResponse:
         options = "".join(
             f'<option value="{_e(p)}"{" selected" if p == default_protocol else ""}>{_e(p)}</option>'
-            for p in runnable
+            for p in sorted(runnable, key=_protocol_order().index)
         )
         err = f'<p id="error" class="failed">{_e(message)}</p>' if message else ""
         return _page("Submit a policy", f'{err}<form method="post" action="/submit" enctype="multipart/form-data">'

@@ -18,11 +18,12 @@ import shutil
 import tempfile
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from leaderboard.claims import HEARTBEAT_S, LEASE_S
+from leaderboard.claims import HEARTBEAT_S, LEASE_S, claimant
+from leaderboard.errors import StorageError
 from leaderboard.protocol import get_protocol
 from leaderboard.sandbox import SandboxLimits
 from leaderboard.storage import Store
@@ -114,26 +115,41 @@ class Evaluator:
                 self._conn.recv()
         except (EOFError, OSError):
             answered = False
+        except BaseException:  # an interrupt or a bug here: the child must not evaluate on, unsupervised
+            pid = self._proc.pid
+            self.close()
+            _remove_leftovers(submission_id, pid)
+            raise
         if not answered:
             self._proc.join(1)  # reap a dead evaluator first, or it still counts as alive (and "exceeded" its time)
             alive = self._proc.is_alive()
             code, pid = self._proc.exitcode, self._proc.pid
             self.close()
             _remove_leftovers(submission_id, pid)
-            if self.store.submission(submission_id)["status"] == "running":
+            if answered is False:  # (None: the claim was lost to another evaluator, whose result stands)
                 why = f"exceeded {wall:.0f} s of wall-clock time (killed)" if alive else f"died (exit code {code})"
-                self.store.fail(submission_id, f"the evaluator process {why}")
+                self.store.fail(submission_id, f"the evaluator process {why}", holder=claimant())
         return str(self.store.submission(submission_id)["status"])
 
 
-    def _wait(self, submission_id: int, wall: float) -> bool:
+    def _wait(self, submission_id: int, wall: float) -> bool | None:
         """Waits up to ``wall`` s for the evaluator's answer, renewing this process's claim every HEARTBEAT_S, so
-        that another server or CLI on the same database leaves the submission to us."""
+        that another server or CLI on the same database leaves the submission to us. True: answered; False: no
+        answer in time; None: the claim is no longer ours (re-queued after a lapsed lease and taken by another
+        evaluator, or finished), so this evaluation is a duplicate to stop."""
         deadline = time.monotonic() + wall
         while (left := deadline - time.monotonic()) > 0:
             if self._conn.poll(min(left, HEARTBEAT_S)):
                 return True
-            self.store.heartbeat(submission_id)
+            try:
+                # not held and still queued or running: re-queued (and maybe taken by another evaluator); not held
+                # and done or failed: our child wrote its result and is tidying up, its answer follows
+                lost = not self.store.heartbeat(submission_id) and self.store.submission(submission_id)["status"] in (
+                    "queued", "running")
+            except StorageError:  # a busy or briefly unwritable database: keep waiting, renew at the next beat
+                continue
+            if lost:
+                return None
         return False
 
 
@@ -174,15 +190,18 @@ class Worker(threading.Thread):
         requeue: Put back in the queue the submissions whose holder is gone, at start and every LEASE_S while
             idle (safe in any number of workers and processes: live claims are left alone).
         name: Thread name.
+        protocols: The protocols this worker evaluates (default all): a server without the operator secret leaves
+            submissions of hidden protocols queued for one that has it.
     """
 
     def __init__(self, store: Store, secret: bytes | None = None, limits: SandboxLimits | None = None,
                  poll_s: float = 2.0, on_done: Callable[[int], None] | None = None,
-                 trusted_code: bool = False, requeue: bool = True,
-                 name: str = "leaderboard-worker") -> None:  # fmt: skip
+                 trusted_code: bool = False, requeue: bool = True, name: str = "leaderboard-worker",
+                 protocols: Sequence[str] | None = None) -> None:  # fmt: skip
         super().__init__(name=name, daemon=True)
         self.store, self.secret, self.limits, self.poll_s, self.on_done = store, secret, limits, poll_s, on_done
         self.trusted_code, self.requeue = trusted_code, requeue
+        self.protocols = None if protocols is None else tuple(protocols)
         self._wake = threading.Event()
         self._stop = threading.Event()
 
@@ -207,11 +226,15 @@ class Worker(threading.Thread):
     def _loop(self, evaluator: Evaluator) -> None:
         swept = time.monotonic()
         while not self._stop.is_set():
-            if self.requeue and time.monotonic() - swept > LEASE_S:
-                # a CLI submit or another server that died while this one runs leaves its claim behind
-                self.store.requeue_running()
-                swept = time.monotonic()
-            sid = self.store.claim_next()
+            try:
+                if self.requeue and time.monotonic() - swept > LEASE_S:
+                    # a CLI submit or another server that died while this one runs leaves its claim behind
+                    self.store.requeue_running()
+                    swept = time.monotonic()
+                sid = self.store.claim_next(self.protocols)
+            except StorageError:  # the database is busy or unwritable for now: the worker must outlive it
+                self._wake.wait(self.poll_s)
+                continue
             if sid is None:
                 self._wake.wait(self.poll_s)
                 self._wake.clear()
@@ -219,7 +242,10 @@ class Worker(threading.Thread):
             try:
                 evaluator.evaluate(sid)
             except Exception as err:  # the worker must outlive any single evaluation
-                self.store.fail(sid, f"worker error: {type(err).__name__}: {err}")
+                try:
+                    self.store.fail(sid, f"worker error: {type(err).__name__}: {err}", holder=claimant())
+                except StorageError:  # the claim lapses and is queued again
+                    pass
             if self.on_done is not None:
                 self.on_done(sid)
 

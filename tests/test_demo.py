@@ -54,7 +54,9 @@ def test_the_report_shows_the_numbers_of_its_tables(demo: Path) -> None:
         assert len(cells) == csv.size
         for text, value in zip(cells, csv.to_numpy().ravel(), strict=True):
             if isinstance(value, float) and value == value:
-                assert float(text) == pytest.approx(value, rel=1e-5, abs=1e-12), (name, text, value)
+                # the page rounds to 3 decimals (3 significant digits in e-notation below 0.001)
+                tolerance = {"rel": 6e-3} if "e" in text else {"abs": 6e-4}
+                assert float(text) == pytest.approx(value, **tolerance), (name, text, value)
 
 
 def test_per_scene_success_rates_in_the_report_match_the_runs(demo: Path) -> None:

@@ -173,12 +173,20 @@ def load_policy(spec: str, default_observation: str | None = None, **kwargs: Any
 
 
 def _manifest_observation(spec: str) -> str | None:
-    """The ``observation`` of the ``submission.toml`` beside a policy file (``path/agent.py[:factory]``), so a
-    leaderboard submission runs locally as it is evaluated, declaring its observation once; None otherwise."""
+    """The ``observation`` of the ``submission.toml`` beside a policy's file (``path/agent.py[:factory]``, or the
+    module of ``module:factory``), so a leaderboard submission runs locally as it is evaluated, declaring its
+    observation once; None otherwise."""
+    import importlib.util
     import tomllib
 
     path_part = spec.partition(".py:")[0] + ".py" if ".py:" in spec else spec
-    manifest = Path(path_part).with_name("submission.toml")
+    if not path_part.endswith(".py") and ":" in spec and spec.split(":", 1)[0] not in _PREFIXES:
+        try:  # module:factory, as a submission names its policy: the module's file, found without importing it
+            found = importlib.util.find_spec(spec.split(":", 1)[0])
+        except (ImportError, ValueError):
+            found = None
+        path_part = found.origin if found is not None and found.origin else ""
+    manifest = Path(path_part).with_name("submission.toml") if path_part else Path()
     if not path_part.endswith(".py") or not manifest.is_file():
         return None
     try:

@@ -3,9 +3,11 @@ what a server offers without the operator secret; the per-protocol board, the su
 
 from __future__ import annotations
 
+import contextlib
 import html.parser
 import os
 import re
+import signal
 import sqlite3
 import subprocess
 import sys
@@ -52,12 +54,13 @@ def _add(store: Store, name: str, protocol: str = "leaderboard-test-v0") -> int:
 # -- claims ------------------------------------------------------------------------------------------------------
 def test_cli_submit_then_serve_on_the_same_database_evaluates_once(tmp_path: Path) -> None:
     db = tmp_path / "lb.sqlite"
-    sub = folder(tmp_path / "slow", "slow-entry", GOOD_AGENT.replace("    def act(self, obs):\n",
-                                                                       "    def act(self, obs):\n        import time\n"
-                                                                       "        time.sleep(0.05)\n"))  # fmt: skip
+    # each of the 4 episodes starts with a 4 s reset, so the CLI is still evaluating when the server is up
+    slow = GOOD_AGENT.replace("    def act(self, obs):\n", "    def reset(self, episode):\n        import time\n"
+                              "        time.sleep(4)\n\n    def act(self, obs):\n")  # fmt: skip
+    sub = folder(tmp_path / "slow", "slow-entry", slow)
     cli = subprocess.Popen([SCENEBENCH, "leaderboard", "submit", str(sub), "--protocol", "leaderboard-test-v0",
-                            "--db", str(db)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                           env=ENV)  # fmt: skip
+                            "--db", str(db)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV,
+                           start_new_session=True)  # fmt: skip
     server = None
     try:
         deadline = time.monotonic() + 120
@@ -68,21 +71,22 @@ def test_cli_submit_then_serve_on_the_same_database_evaluates_once(tmp_path: Pat
         started = Store(db).submission(1)["started_at"]
         assert started is not None, "the CLI never started evaluating"
         port = free_port()
-        server = subprocess.Popen([SCENEBENCH, "leaderboard", "serve", "--db", str(db), "--port", str(port),
-                                   "--protocol", "leaderboard-test-v0"], stdout=subprocess.DEVNULL,
-                                  stderr=subprocess.PIPE, text=True, env=ENV)  # fmt: skip
+        with open(tmp_path / "serve.log", "w") as log:
+            server = subprocess.Popen([SCENEBENCH, "leaderboard", "serve", "--db", str(db), "--port", str(port),
+                                       "--protocol", "leaderboard-test-v0"], stdout=log, stderr=log, env=ENV,
+                                      start_new_session=True)  # fmt: skip
         wait_until_up(f"http://127.0.0.1:{port}")
         assert Store(db).submission(1)["status"] == "running", "the CLI finished before the server was up: no race"
         out, err = cli.communicate(timeout=300)
         assert cli.returncode == 0 and ": done (SR" in out, (out, err)
-        time.sleep(3)  # the server's worker polls the queue: give it the chance to take the submission again
         listed = httpx.get(f"http://127.0.0.1:{port}/api/submissions", timeout=10).json()
     finally:
-        for proc in (cli, server):
+        for proc in (cli, server):  # each with its evaluator and sandbox children
             if proc is not None and proc.poll() is None:
-                proc.terminate()
+                with contextlib.suppress(ProcessLookupError):
+                    os.killpg(proc.pid, signal.SIGKILL)
                 proc.wait(10)
-    record = Store(db).submission(1)
+    record = Store(db).submission(1)  # evaluated once, by the CLI: the server neither re-queued nor re-ran it
     assert record["status"] == "done" and record["reason"] == "" and record["started_at"] == started
     with sqlite3.connect(db) as conn:
         assert conn.execute("SELECT COUNT(*) FROM evaluations WHERE submission_id = 1").fetchone()[0] == 1
@@ -91,19 +95,38 @@ def test_cli_submit_then_serve_on_the_same_database_evaluates_once(tmp_path: Pat
 
 def test_only_claims_whose_holder_is_gone_are_queued_again(tmp_path: Path) -> None:
     store = Store(tmp_path / "lb.sqlite")
-    live, dead, stale, remote = (_add(store, n) for n in ("live", "dead", "stale", "remote"))
-    for sid in (live, dead, stale, remote):
+    live, dead, recycled, stale, remote = (_add(store, n) for n in ("live", "dead", "recycled", "stale", "remote"))
+    for sid in (live, dead, recycled, stale, remote):
         assert store.claim(sid)
     gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
-    host = claimant().rpartition(":")[0]
+    host, ns, pid, started = claimant().split(":")
+    old = time.time() - LEASE_S - 1
     with sqlite3.connect(store.path) as conn:  # what other processes' claims look like in the database
-        conn.execute("UPDATE submissions SET claimed_by = ? WHERE id = ?", (f"{host}:{gone.stdout.strip()}", dead))
-        conn.execute("UPDATE submissions SET heartbeat_at = ? WHERE id = ?", (time.time() - LEASE_S - 1, stale))
-        conn.execute("UPDATE submissions SET claimed_by = 'another-host:1' WHERE id = ?", (remote,))
-    assert store.requeue_running() == 2
-    status = {sid: store.submission(sid)["status"] for sid in (live, dead, stale, remote)}
-    assert status == {live: "running", dead: "queued", stale: "queued", remote: "running"}
+        conn.execute("UPDATE submissions SET claimed_by = ? WHERE id = ?", (claimant(int(gone.stdout)), dead))
+        # our own pid with another start time: a process that held the claim and whose pid was recycled
+        conn.execute("UPDATE submissions SET claimed_by = ? WHERE id = ?", (f"{host}:{ns}:{pid}:1", recycled))
+        conn.execute("UPDATE submissions SET claimed_by = ?, heartbeat_at = ? WHERE id = ?",
+                     (f"another-host:{ns}:{pid}:{started}", old, stale))  # fmt: skip
+        conn.execute("UPDATE submissions SET claimed_by = ? WHERE id = ?", (f"{host}:other-ns:{pid}:1", remote))
+        conn.execute("UPDATE submissions SET heartbeat_at = ? WHERE id = ?", (old, live))  # a stalled, live holder
+    assert store.requeue_running() == 3
+    status = {sid: store.submission(sid)["status"] for sid in (live, dead, recycled, stale, remote)}
+    assert status == {live: "running", dead: "queued", recycled: "queued", stale: "queued", remote: "running"}
     assert store.heartbeat(live) and not store.heartbeat(dead)  # a re-queued claim is no longer ours to renew
+    assert not store.fail(remote, "not ours", holder=claimant()) and store.submission(remote)["status"] == "running"
+    assert store.fail(live, "ours", holder=claimant()) and store.submission(live)["status"] == "failed"
+
+
+def test_a_server_without_the_secret_leaves_hidden_protocols_queued(tmp_path: Path) -> None:
+    store = Store(tmp_path / "lb.sqlite")
+    hidden = _add(store, "for-the-operator", "leaderboard-v1")
+    public = _add(store, "public", "leaderboard-dev-v1")
+    assert store.claim_next(["leaderboard-dev-v1", "leaderboard-test-v0"]) == public
+    assert store.claim_next(["leaderboard-dev-v1"]) is None and store.submission(hidden)["status"] == "queued"
+    assert store.claim_next() == hidden
+    now = store.add_submission(parse_manifest(manifest("now")), b"data", "leaderboard-test-v0", claim=True)
+    record = store.submission(now)
+    assert record["status"] == "running" and record["started_at"] is not None and store.claim_next() is None
 
 
 def test_a_second_evaluation_neither_adds_a_row_nor_undoes_the_first(tmp_path: Path) -> None:

@@ -111,8 +111,10 @@ def test_hostile_submissions_end_failed_with_their_reason(server):
         assert done[sid]["status"] == "failed", (kind, done[sid])
         assert expected[kind] in done[sid]["reason"], (kind, done[sid]["reason"])
     assert httpx.get(server["url"] + "/api/leaderboard", timeout=10).status_code == 200
-    time.sleep(0.5)
-    assert _sandbox_processes() == []
+    deadline = time.monotonic() + 10  # a killed sandbox's processes are reaped soon, not at once, on a busy machine
+    while _sandbox_processes() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert _sandbox_processes() == []  # a leak (the fork bomb's children sleep 20 s) would still be here
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed")
@@ -143,6 +145,14 @@ def test_browser_upload_waits_for_done_and_sees_it_ranked(server, tmp_path):
             assert row.count() == 1 and row.locator("td").first.text_content().strip() == "1"
             page.locator(f"{board} th", has_text="SR").first.click()  # sorting keeps the row
             assert page.locator(f"{board} tbody tr", has_text="browser-entry").count() == 1
+            errors: list[str] = []
+            page.on("pageerror", lambda err: errors.append(str(err)))
+            page.goto(server["url"] + "/")  # every protocol's board on one page: sort the last one by name
+            last = page.locator("table.board").last
+            names = [t.strip() for t in last.locator("tbody tr td:nth-child(2)").all_text_contents()]
+            last.locator("th", has_text="name").click()
+            after = [t.strip() for t in last.locator("tbody tr td:nth-child(2)").all_text_contents()]
+            assert not errors and after == sorted(names), (errors, names, after)
         finally:
             browser.close()
 
