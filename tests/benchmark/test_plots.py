@@ -112,6 +112,36 @@ def test_the_last_scan_s_returns_lie_on_the_obstacles(run_dir: Path) -> None:
     assert max(gaps) < 0.01  # metres: every dot is on an obstacle's face
 
 
+def test_every_decoded_scan_beam_ends_on_an_obstacle_where_foxglove_draws_it(run_dir: Path) -> None:
+    # Only the stock reader and Foxglove's schemas: each /scan message with the /tf pose of its step, every beam
+    # placed as Foxglove places it (start_angle + i (end_angle - start_angle) / (N - 1), in base_link), inf skipped.
+    from mcap.reader import make_reader
+    from mcap_protobuf.decoder import DecoderFactory
+
+    obstacles = unary_union([o.geometry for o in read_episode(run_dir / "mcap" / "wall" / "episode_0001.mcap")
+                             .scene.obstacles])  # fmt: skip
+    with open(run_dir / "mcap" / "wall" / "episode_0001.mcap", "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        poses, scans = {}, {}
+        for _, channel, message, decoded in reader.iter_decoded_messages(topics=["/tf", "/scan"]):
+            (poses if channel.topic == "/tf" else scans)[message.log_time] = decoded
+    assert len(scans) > 20 and scans.keys() <= poses.keys()
+    checked = 0
+    for stamp, scan in scans.items():
+        tf = poses[stamp]
+        q = tf.rotation
+        yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+        r = np.asarray(scan.ranges)
+        beams = scan.start_angle + np.arange(r.size) * (scan.end_angle - scan.start_angle) / (r.size - 1)
+        hit = np.isfinite(r)
+        x = tf.translation.x + r[hit] * np.cos(yaw + beams[hit])
+        y = tf.translation.y + r[hit] * np.sin(yaw + beams[hit])
+        assert max(obstacles.distance(Point(a, b)) for a, b in zip(x, y, strict=True)) < 0.01, stamp
+        assert scan.frame_id == "base_link" and np.all(r[~hit] == np.inf)
+        checked += int(hit.sum())
+    assert checked > 1000
+
+
 def test_run_plot_colours_each_trajectory_by_its_outcome_and_counts_them(run_dir: Path) -> None:
     png = plot_run(run_dir, "wall", dpi=80)
     assert png == run_dir / "trajectories_wall.png"
