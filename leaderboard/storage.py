@@ -38,6 +38,7 @@ from typing import Any
 
 from leaderboard.claims import claimant, holder_gone
 from leaderboard.errors import StorageError
+from leaderboard.json_out import to_json
 from leaderboard.schema import MIGRATIONS, SCHEMA_VERSION, STATUSES
 from leaderboard.submission import SubmissionManifest
 from metrics.leaderboard_scores import rank_key, sr_interval
@@ -443,18 +444,3 @@ class Store:
         else:
             raise StorageError(f"unknown export table {table!r}; use leaderboard or episodes")
         return buf.getvalue()
-
-
-def to_json(doc: Any) -> str:
-    """JSON with NaN written as null (strict JSON)."""
-
-    def clean(v: Any) -> Any:
-        if isinstance(v, float) and not math.isfinite(v):
-            return None
-        if isinstance(v, dict):
-            return {k: clean(x) for k, x in v.items()}
-        if isinstance(v, list | tuple):
-            return [clean(x) for x in v]
-        return v
-
-    return json.dumps(clean(doc), indent=1, allow_nan=False)
