@@ -151,7 +151,8 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
             progress=True,
         )
     print("[demo] fitting success rate against similarity and complexity, ranking scenes, writing the report")
-    report_html = fit_runs(list(runs.values()), out=out / "report")
+    with _ticker("[demo] fitting"):
+        report_html = fit_runs(list(runs.values()), out=out / "report")
     from leaderboard.sandbox import isolation
     from leaderboard.service import submit
 
