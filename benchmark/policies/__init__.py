@@ -176,7 +176,6 @@ def _manifest_observation(spec: str) -> str | None:
     """The ``observation`` of the ``submission.toml`` beside a policy's file (``path/agent.py[:factory]``, or the
     module of ``module:factory``), so a leaderboard submission runs locally as it is evaluated, declaring its
     observation once; None otherwise."""
-    import importlib.util
     import tomllib
 
     path_part = spec.partition(".py:")[0] + ".py" if ".py:" in spec else spec
