@@ -14,6 +14,7 @@ from pathlib import Path
 from benchmark import cli as benchmark_cli
 from benchmark import plot_cli
 from benchmark.agents import cli as agents_cli
+from benchmark.study import cli as study_cli
 from leaderboard import cli as leaderboard_cli
 from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli
@@ -53,6 +54,7 @@ def build_parser() -> argparse.ArgumentParser:
     plot_cli.register(sub)
     leaderboard_cli.register(sub)
     agents_cli.register(sub)
+    study_cli.register(sub)
     return parser
 
 

@@ -40,7 +40,8 @@ def _add_config_options(parser: argparse.ArgumentParser, cls: type) -> None:
     for field in dataclasses.fields(cls):
         flag = _SPECIAL.get(field.name, "--" + field.name.replace("_", "-"))
         hint = hints[field.name]
-        kind = {int: int, float: float, str: str, bool: _bool, str | None: str}.get(hint, int)  # int | None -> int
+        # int | None -> int
+        kind = {int: int, float: float, str: str, bool: _bool, str | None: str, float | None: float}.get(hint, int)
         help_ = f"default: {field.default!r}"
         if field.name == "preset":
             help_ = (f"starting values ({', '.join(PRESETS['dqn' if cls is DQNConfig else 'td3'])}; default table1, "

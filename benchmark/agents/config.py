@@ -60,6 +60,10 @@ class DQNConfig:
     (:mod:`benchmark.shaping`, potential-based shaping); 0 is Eq. 8 as the paper has it."""
     learning_rate: float = 1e-4
     """Adam learning rate (Table I)."""
+    learning_rate_end: float | None = None
+    """Adam learning rate at the end of the step budget, reached linearly from ``learning_rate``; None keeps the
+    rate constant (Table I). The shipped agent gained from lowering its rate by hand (2.5e-4 -> 5e-5 -> 2e-5 in its
+    resumes); a schedule does the same in one run."""
     gamma: float = 0.99
     """Discount factor (Table I)."""
     start_epsilon: float = 1.0

@@ -31,7 +31,13 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from benchmark.agents.bookkeeping import ENV_SEED_STRIDE, Bookkeeping, env_seed, stack_observations
+from benchmark.agents.bookkeeping import (
+    ENV_SEED_STRIDE,
+    Bookkeeping,
+    env_seed,
+    linear_schedule,
+    stack_observations,
+)
 from benchmark.agents.config import AgentConfigError, DQNConfig
 from benchmark.agents.curriculum import Curriculum
 from benchmark.agents.folder import (
@@ -165,6 +171,9 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
 
                 # One TD update every train_frequency steps once learning has started.
                 if run.global_step > config.learning_starts and run.global_step % config.train_frequency == 0:
+                    if config.learning_rate_end is not None:
+                        set_learning_rate(optimizer, linear_schedule(config.learning_rate, config.learning_rate_end,
+                                                                     run.budget, run.global_step))  # fmt: skip
                     run.losses.append(td_update(q_network, target_network, optimizer, buffer, rng, config, device))
                 if run.global_step % config.target_update_every == 0:
                     target_network.load_state_dict(q_network.state_dict())

@@ -1,0 +1,40 @@
+"""``scenebench study EXPERIMENT... [--quick] --out DIR``: a thin layer over :func:`benchmark.study.run_study`.
+
+The handler imports the study itself: it pulls in the runner, the matcher and matplotlib, which
+``scenebench --help`` must not pay for.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+
+__all__ = ["register"]
+
+NAMES = ("all", "sslocal", "norms", "observations", "sensors", "heldout")
+
+
+def _cmd_study(args: argparse.Namespace) -> int:
+    from benchmark.study import StudySettings, run_study
+
+    settings = StudySettings.quick(args.workers) if args.quick else StudySettings.full(args.workers)
+    command = "scenebench " + shlex.join(sys.argv[1:]) if sys.argv[1:2] == ["study"] else "scenebench study"
+    path = run_study(args.experiments, settings, args.out, zoo=args.zoo, findings=args.findings, command=command,
+                     progress=not args.no_progress)  # fmt: skip
+    print(f"wrote {path}")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Adds ``study`` to the ``scenebench`` subcommands; returns its parser."""
+    p = sub.add_parser("study", help="the paper's experiments over the agent zoo; writes findings.md")
+    p.add_argument("experiments", nargs="+", metavar="EXPERIMENT", help=f"one or more of: {', '.join(NAMES)}")
+    p.add_argument("--out", required=True, help="study folder (runs, tables, figures); a rerun reuses it")
+    p.add_argument("--quick", action="store_true", help="the same pipeline on a slice of episodes and scenes")
+    p.add_argument("--zoo", default="data/agents", help="folder of agent folders (default data/agents)")
+    p.add_argument("--findings", default=None, help="Markdown file to write (default OUT/findings.md)")
+    p.add_argument("--workers", type=int, default=2, help="runner and matcher processes (default 2)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    p.set_defaults(func=_cmd_study)
+    return p

@@ -1,0 +1,103 @@
+"""Held-out transfer: every agent on procedural-v0's ``test`` split, and which measure predicts where it succeeds.
+
+The paper tests on 12 hand-made scenes it also looked at while designing SS_local; procedural-v0's ``test`` split
+(50 generated scenes, never used for training or for choosing anything) asks the same question where nothing was
+tuned. Each agent runs the split's fixed episodes with logging; per (agent, scene) the study measures SS_local
+(against the agent's training scene, both degenerate rules), SS_global, l1, l2, the constant (empty) share of the
+local maps, the project's complexity measures and BARN's five (:func:`benchmark.analysis.complexity_for_run`).
+
+Two scores per predictor, both with 95 % scene-bootstrap intervals: the Spearman correlation of per-(agent, scene)
+SR with the predictor, and the leave-one-scene-out score of a binomial GLM on it (:func:`metrics.stats.
+compare_predictors`: held-out deviance explained and the Spearman of held-out predicted with observed SR).
+"""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from benchmark.study.context import Study
+from benchmark.study.paper12 import Finding, _fmt, cite, trend
+from metrics.plots import plot_predictor_comparison
+from metrics.report import build_tables
+from metrics.stats import correlations
+from scenegen.suites import load_suite
+
+__all__ = ["HELDOUT_SPLIT", "HELDOUT_SUITE", "heldout"]
+
+HELDOUT_SUITE = "procedural-v0"
+HELDOUT_SPLIT = "test"
+
+
+def heldout_tables(study: Study) -> dict[str, pd.DataFrame]:
+    """The report tables (:func:`metrics.report.build_tables`) of the zoo on the held-out split, cached per study."""
+    return study.memo("heldout_tables", lambda: _tables(study))
+
+
+def _tables(study: Study) -> dict[str, pd.DataFrame]:
+    scenes = tuple(s.id for s in load_suite(HELDOUT_SUITE).split(HELDOUT_SPLIT))
+    if study.settings.heldout_scenes is not None:
+        scenes = scenes[: study.settings.heldout_scenes]
+    episodes, similarity, complexity = [], [], []
+    for agent in study.zoo:
+        run_dir = study.run(agent, "heldout", HELDOUT_SUITE, scenes, study.settings.heldout_episodes)
+        episodes.append(study.episodes(agent, run_dir))
+        similarity.append(study.similarity(agent, run_dir))
+        complexity.append(study.complexity(run_dir))
+    sim = pd.concat(similarity, ignore_index=True)
+    sim = sim.assign(ss_local=sim["ss_local_skip"])
+    cx = pd.concat(complexity, ignore_index=True).groupby("scene", as_index=False).first()
+    tables = build_tables(pd.concat(episodes, ignore_index=True), sim, cx, seed=study.settings.seed,
+                          n_boot=study.settings.n_boot)  # fmt: skip
+    # OpenCV's degenerate rule next to the default one: an empty local map is a perfect match under it
+    points = tables["points"]
+    extra = correlations(points["ss_local_opencv"], points["sr"], n_boot=study.settings.n_boot,
+                         seed=study.settings.seed, groups=points["scene"])  # fmt: skip
+    corr = pd.concat([tables["correlations"], pd.DataFrame([{"predictor": "ss_local_opencv", **extra}])],
+                     ignore_index=True)  # fmt: skip
+    tables["correlations"] = corr.sort_values("spearman", key=lambda s: -s.abs(), kind="stable",
+                                              na_position="last").reset_index(drop=True)  # fmt: skip
+    return tables
+
+
+def heldout(study: Study) -> Finding:
+    """Every predictor's Spearman and leave-one-scene-out score on the held-out split."""
+    tables = heldout_tables(study)
+    corr, comparison, points = tables["correlations"], tables["comparison"], tables["points"]
+    keep = ["predictor", "spearman", "spearman_low", "spearman_high", "n", "n_groups"]
+    study.write_table(corr[keep], "heldout_correlations")
+    study.write_table(comparison, "heldout_comparison")
+    study.write_table(points, "heldout_points")
+    figure = plot_predictor_comparison(comparison, study.figure("heldout_comparison"))
+    by = corr.set_index("predictor")
+    ss = by.loc["ss_local"]
+    best = corr.iloc[0]  # sorted by |Spearman|, undefined ones (a constant column) last
+    best_cv = comparison.iloc[0] if not comparison.empty else pd.Series(
+        {"predictor": "none", "cv_deviance_explained": float("nan"), "cv_spearman": float("nan"),
+         "cv_spearman_low": float("nan"), "cv_spearman_high": float("nan")})  # fmt: skip
+    local_trend = trend(ss["spearman_low"], ss["spearman_high"], +1)
+    measured = (
+        f"{int(ss['n'])} (agent, scene) points: {points['policy'].nunique()} agents in {int(ss['n_groups'])} "
+        f"procedural-v0 test scenes. Spearman of SR with SS_local (constant maps skipped) {_fmt(ss['spearman'])} "
+        f"[{_fmt(ss['spearman_low'])}, {_fmt(ss['spearman_high'])}]: SR falling with SS_local {local_trend}. The "
+        f"strongest single measure by |Spearman| is {best['predictor']}, {_fmt(best['spearman'])} "
+        f"[{_fmt(best['spearman_low'])}, {_fmt(best['spearman_high'])}]. Leave-one-scene-out, the best predictor "
+        f"set is {best_cv['predictor']} (held-out deviance explained {_fmt(best_cv['cv_deviance_explained'])}, "
+        f"held-out Spearman {_fmt(best_cv['cv_spearman'])} [{_fmt(best_cv['cv_spearman_low'])}, "
+        f"{_fmt(best_cv['cv_spearman_high'])}])."
+    )
+    numbers = {"heldout.ss_local.spearman": cite(corr, "heldout_correlations", {"predictor": "ss_local"}, "spearman"),
+               "heldout.best.spearman": cite(corr, "heldout_correlations", {"predictor": best["predictor"]},
+                                             "spearman")}  # fmt: skip
+    if not comparison.empty:
+        numbers["heldout.best_cv.cv_spearman"] = cite(comparison, "heldout_comparison",
+                                                      {"predictor": best_cv["predictor"]}, "cv_spearman")  # fmt: skip
+    return Finding(
+        "heldout",
+        "SS_local \"quantif[ies] the navigation transferability\" of a trained policy to a test scene (Sec. III); "
+        "tested here on 50 generated scenes no part of the toolkit was tuned on",
+        measured, ("not tested" if not math.isfinite(ss["spearman"]) else
+                   "reproduces" if local_trend == "holds" else "does not reproduce"), numbers, [figure.name],
+        ["heldout_correlations", "heldout_comparison", "heldout_points"],
+    )

@@ -1,0 +1,123 @@
+"""The study: verdict rules on analytic cases, a slice of the real pipeline on a one-agent zoo, and the committed
+findings checked number by number against the tables they were generated from."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import scipy.stats
+
+from benchmark.agents.config import AgentConfigError
+from benchmark.agents.policy import load_dqn_policy, load_td3_policy
+from benchmark.study import EXPERIMENTS, StudyError, StudySettings, load_zoo, run_study
+from benchmark.study.paper12 import trend, verdict
+from metrics.stats import wilson_interval
+
+ROOT = Path(__file__).resolve().parents[2]
+FINDINGS = ROOT / "docs" / "findings.md"
+AGENT = ROOT / "data" / "agents" / "td3-local-map-a-s1"
+
+
+def check_numbers(document: Path) -> int:
+    """Every number of ``numbers.json`` equals its table cell and appears, as formatted, in the document; returns
+    how many were checked."""
+    assets = document.parent / document.stem
+    numbers = json.loads((assets / "numbers.json").read_text())
+    text = document.read_text()
+    for key, ref in numbers.items():
+        table = pd.read_csv(assets / "tables" / f"{ref['table']}.csv")
+        mask = np.ones(len(table), dtype=bool)
+        for column, value in ref["row"].items():
+            mask &= (table[column] == value).to_numpy()
+        assert mask.sum() == 1, f"{key}: {mask.sum()} rows of {ref['table']} match {ref['row']}"
+        cell = float(table.loc[mask, ref["column"]].iloc[0])
+        if ref["value"] is None:
+            assert math.isnan(cell), key
+            continue
+        assert cell == pytest.approx(ref["value"], rel=1e-12, abs=1e-12), key
+        shown = ref["format"].format(ref["scale"] * cell)
+        assert shown in text, f"{key} = {shown} is not in {document.name}"
+    return len(numbers)
+
+
+def test_a_trend_holds_only_when_its_interval_excludes_zero_in_the_claimed_direction():
+    assert trend(0.1, 0.5, +1) == "holds"
+    assert trend(-0.5, -0.1, -1) == "holds"
+    assert trend(-0.5, -0.1, +1) == "is reversed"
+    assert trend(-0.1, 0.5, +1) == "is absent"
+    assert trend(math.nan, 0.5, +1) == "is absent"
+    assert verdict(["holds", "holds"]) == "reproduces"
+    assert verdict(["holds", "is absent"]) == "partly"
+    assert verdict(["is reversed", "is absent"]) == "does not reproduce"
+
+
+def test_a_local_map_agent_takes_another_lidar_at_deployment_and_a_vector_agent_refuses():
+    policy = load_td3_policy(AGENT, beams=30, fov_deg=180.0)
+    assert (policy.observation.lidar.beams, policy.observation.lidar.fov_deg) == (30, 180.0)
+    assert load_dqn_policy(ROOT / "data" / "agents" / "dqn-local-map-a").observation.lidar.beams == 360
+    with pytest.raises(AgentConfigError, match="must be an integer"):
+        load_td3_policy(AGENT, beams=0)
+
+
+def test_an_empty_zoo_and_an_unknown_experiment_are_clear_errors(tmp_path):
+    with pytest.raises(StudyError, match="no agent folder"):
+        load_zoo(tmp_path)
+    (tmp_path / "zoo").mkdir()
+    (tmp_path / "zoo" / AGENT.name).symlink_to(AGENT)
+    with pytest.raises(StudyError, match="unknown experiment 'ss_local'; use all or any of sslocal"):
+        run_study(["ss_local"], StudySettings.quick(), tmp_path / "out", zoo=tmp_path / "zoo")
+
+
+def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_independent_recount(tmp_path):
+    zoo = tmp_path / "zoo"
+    zoo.mkdir()
+    (zoo / AGENT.name).symlink_to(AGENT)
+    settings = StudySettings(ss_episodes=1, heldout_scenes=2, heldout_episodes=1, sensor_episodes=3, n_boot=50,
+                             workers=1, label="test")  # fmt: skip
+    path = run_study(["sslocal", "norms", "sensors"], settings, tmp_path / "out", zoo=zoo,
+                     findings=tmp_path / "doc" / "findings.md", progress=False)  # fmt: skip
+    assert check_numbers(path) >= 10
+    text = path.read_text()
+    for name in ("sslocal", "norms", "sensors"):
+        assert f"### {name}" in text
+    tables = tmp_path / "doc" / "findings" / "tables"
+    points = pd.read_csv(tables / "paper12_points.csv")
+    # SR per scene is the committed episodes' success share (all 100), recounted here from the CSV
+    committed = pd.read_csv(AGENT / "episodes.csv")
+    recount = committed.assign(ok=committed["outcome"] == "success").groupby("scene")["ok"].mean()
+    assert points.set_index("scene")["sr"].to_dict() == pytest.approx(recount.to_dict())
+    # the Spearman quoted is scipy's over the same points
+    corr = pd.read_csv(tables / "sslocal_correlations.csv").set_index("rule")
+    keep = points["ss_local_skip"].notna()
+    rho = scipy.stats.spearmanr(points.loc[keep, "ss_local_skip"], points.loc[keep, "sr"]).statistic
+    assert corr.loc["skip", "spearman"] == pytest.approx(rho)
+    # Table II: 7 settings x 1 agent, the pooled interval is Wilson's of the recounted episodes
+    sensors = pd.read_csv(tables / "sensors.csv")
+    assert sorted(zip(sensors["fov_deg"], sensors["beams"], strict=True)) == sorted(
+        ((360, 360), (360, 260), (360, 160), (360, 60), (360, 30), (270, 270), (180, 180)))
+    row = sensors[(sensors["fov_deg"] == 360) & (sensors["beams"] == 30)].iloc[0]
+    runs = sorted((tmp_path / "out" / "runs" / "sensors").glob("*-fov360-b30"))
+    episodes = pd.read_csv(runs[0] / "episodes.csv")
+    assert len(episodes) == 3 and row["n"] == 3
+    assert (row["sr_low"], row["sr_high"]) == pytest.approx(
+        wilson_interval(int((episodes["outcome"] == "success").sum()), 3))
+    # a second call reuses every run and cache and writes the same numbers
+    again = run_study(["sslocal", "norms", "sensors"], settings, tmp_path / "out", zoo=zoo,
+                      findings=tmp_path / "doc2" / "findings.md", progress=False)  # fmt: skip
+    assert json.loads((again.parent / "findings" / "numbers.json").read_text()) == json.loads(
+        (path.parent / "findings" / "numbers.json").read_text())
+
+
+def test_the_committed_findings_quote_only_numbers_of_their_tables():
+    assert FINDINGS.exists(), "docs/findings.md is generated by `scenebench study all` (README) and committed"
+    assert check_numbers(FINDINGS) >= 20
+    text = FINDINGS.read_text()
+    for name in EXPERIMENTS:
+        assert re.search(rf"^### {name}$", text, re.M), f"findings.md lacks the {name} experiment"
+    assert "Generated by `scenebench study" in text
