@@ -18,6 +18,7 @@ from benchmark.study.findings import write_findings
 from benchmark.study.heldout import heldout
 from benchmark.study.paper12 import Finding, norms, observations, sslocal
 from benchmark.study.sensors import sensors
+from benchmark.study.transfer import transfer
 from benchmark.study.zoo import StudyError, ZooAgent, load_zoo
 
 __all__ = [
@@ -30,6 +31,7 @@ EXPERIMENTS: dict[str, Callable[[Study], Finding]] = {
     "observations": observations,
     "sensors": sensors,
     "heldout": heldout,
+    "transfer": transfer,
 }
 """Experiments by name, in the order ``all`` runs them."""
 

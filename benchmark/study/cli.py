@@ -7,18 +7,29 @@ The handler imports the study itself: it pulls in the runner, the matcher and ma
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import shlex
 import sys
 
 __all__ = ["register"]
 
-NAMES = ("all", "sslocal", "norms", "observations", "sensors", "heldout")
+NAMES = ("all", "sslocal", "norms", "observations", "sensors", "heldout", "transfer")
+_SIZES = {
+    "ss_episodes": "logged episodes per paper12-v0 scene for SS_local (full 100, quick 8)",
+    "heldout_scenes": "first K procedural-v0 test scenes (full: all 50, quick 12)",
+    "heldout_episodes": "episodes per held-out scene (full 20, quick 4)",
+    "sensor_episodes": "episodes of scene a per LiDAR setting (full 100, quick 10)",
+    "n_boot": "bootstrap resamples (full 2000, quick 500)",
+}
 
 
 def _cmd_study(args: argparse.Namespace) -> int:
     from benchmark.study import StudySettings, run_study
 
     settings = StudySettings.quick(args.workers) if args.quick else StudySettings.full(args.workers)
+    sizes = {k: getattr(args, k) for k in _SIZES if getattr(args, k) is not None}
+    if sizes:  # a named size changed: the label says so, and the findings quote the command line
+        settings = dataclasses.replace(settings, **sizes, label=f"{settings.label}, resized")
     command = "scenebench " + shlex.join(sys.argv[1:]) if sys.argv[1:2] == ["study"] else "scenebench study"
     path = run_study(args.experiments, settings, args.out, zoo=args.zoo, findings=args.findings, command=command,
                      progress=not args.no_progress)  # fmt: skip
@@ -36,5 +47,7 @@ def register(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--findings", default=None, help="Markdown file to write (default OUT/findings.md)")
     p.add_argument("--workers", type=int, default=2, help="runner and matcher processes (default 2)")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    for name, help_ in _SIZES.items():
+        p.add_argument("--" + name.replace("_", "-"), type=int, default=None, help=help_)
     p.set_defaults(func=_cmd_study)
     return p

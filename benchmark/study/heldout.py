@@ -30,26 +30,29 @@ HELDOUT_SUITE = "procedural-v0"
 HELDOUT_SPLIT = "test"
 
 
-def heldout_tables(study: Study) -> dict[str, pd.DataFrame]:
-    """The report tables (:func:`metrics.report.build_tables`) of the zoo on the held-out split, cached per study."""
-    return study.memo("heldout_tables", lambda: _tables(study))
+def heldout_tables(study: Study, split: str = HELDOUT_SPLIT) -> dict[str, pd.DataFrame]:
+    """The report tables (:func:`metrics.report.build_tables`) of the zoo on a procedural-v0 split (its first
+    ``heldout_scenes`` scenes, ``heldout_episodes`` each), plus ``episodes``: the episode rows; cached per study."""
+    return study.memo(("split_tables", split), lambda: _tables(study, split))
 
 
-def _tables(study: Study) -> dict[str, pd.DataFrame]:
-    scenes = tuple(s.id for s in load_suite(HELDOUT_SUITE).split(HELDOUT_SPLIT))
+def _tables(study: Study, split: str) -> dict[str, pd.DataFrame]:
+    scenes = tuple(s.id for s in load_suite(HELDOUT_SUITE).split(split))
     if study.settings.heldout_scenes is not None:
         scenes = scenes[: study.settings.heldout_scenes]
     episodes, similarity, complexity = [], [], []
+    experiment = "heldout" if split == HELDOUT_SPLIT else f"split-{split}"
     for agent in study.zoo:
-        run_dir = study.run(agent, "heldout", HELDOUT_SUITE, scenes, study.settings.heldout_episodes)
+        run_dir = study.run(agent, experiment, HELDOUT_SUITE, scenes, study.settings.heldout_episodes)
         episodes.append(study.episodes(agent, run_dir))
         similarity.append(study.similarity(agent, run_dir))
         complexity.append(study.complexity(run_dir))
     sim = pd.concat(similarity, ignore_index=True)
     sim = sim.assign(ss_local=sim["ss_local_skip"])
     cx = pd.concat(complexity, ignore_index=True).groupby("scene", as_index=False).first()
-    tables = build_tables(pd.concat(episodes, ignore_index=True), sim, cx, seed=study.settings.seed,
-                          n_boot=study.settings.n_boot)  # fmt: skip
+    all_episodes = pd.concat(episodes, ignore_index=True)
+    tables = build_tables(all_episodes, sim, cx, seed=study.settings.seed, n_boot=study.settings.n_boot)
+    tables["episodes"] = all_episodes
     # OpenCV's degenerate rule next to the default one: an empty local map is a perfect match under it
     points = tables["points"]
     extra = correlations(points["ss_local_opencv"], points["sr"], n_boot=study.settings.n_boot,
