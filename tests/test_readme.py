@@ -23,6 +23,8 @@ SKIP = {
     r"^make (demo|test)\b": "the two set-up commands: .ci/run runs `make test`, tests/test_demo.py the demo",
     r"^\.venv/bin/scenebench run \.\.\. ": "the options of the run above (`...` stands for its arguments)",
     r"leaderboard serve\b": "serves until stopped; tests/leaderboard/test_server.py runs it",
+    r"study all --out runs/study .*--findings docs/findings\.md": "the committed study (most of an hour on 2 cores); "
+    "tests/benchmark/test_study.py runs every experiment on a slice and checks the committed findings",
 }
 """Lines that are not run, by pattern, with the reason."""
 
@@ -48,6 +50,8 @@ SMALL: list[tuple[str, str, str]] = [
     (r"--cover procedural-v0:test --budget 8", "--cover runs/suites/procedural-v0/scenes --budget 2",
      "the 2 scenes built above: 10 x 2 values, not 200 x 50"),
     (r"(--target-similarity 0\.5:0\.6) --count 5", r"\1 --count 1", "1 scene, not 5"),
+    (r"study all --quick (--out runs/study-quick)", r"study sensors --quick --sensor-episodes 1 \1",
+     "Table II at 1 episode per setting: tests/benchmark/test_study.py runs every experiment on a slice"),
 ]
 # fmt: on
 """(pattern, replacement, why) applied to every command line."""

@@ -186,6 +186,20 @@ def test_resume_may_lengthen_the_episode_limit_and_lower_the_rate_and_records_bo
     assert [g["lr"] for g in state["optimizer"]["param_groups"]] == [2e-5]
 
 
+def test_a_learning_rate_schedule_ends_at_its_end_rate_and_a_flat_one_changes_nothing(room_suite, tmp_path):
+    # 300 steps, an update every 4 after step 150 (SHORT): the last update, at step 300, runs at the end rate exactly
+    out = train(room_suite, "dqn", tmp_path / "decay", 300, "--learning-rate", "1e-3", "--learning-rate-end", "1e-4")
+    state = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)
+    assert state["global_step"] == 300
+    assert [g["lr"] for g in state["optimizer"]["param_groups"]] == [pytest.approx(1e-4, rel=1e-12)]
+    # a schedule from a rate to itself is the constant rate, byte for byte; the decaying one learns differently
+    flat = train(room_suite, "dqn", tmp_path / "flat", 300, "--learning-rate", "1e-3", "--learning-rate-end", "1e-3")
+    const = train(room_suite, "dqn", tmp_path / "const", 300, "--learning-rate", "1e-3")
+    assert (flat / "curve.csv").read_bytes() == (const / "curve.csv").read_bytes()
+    assert (flat / "model.pt").read_bytes() == (const / "model.pt").read_bytes()
+    assert (out / "model.pt").read_bytes() != (const / "model.pt").read_bytes()
+
+
 def test_visit_grid_counts_the_robot_centre_pixel_with_row_zero_on_top():
     grid = VisitGrid(OccupancyMap(np.zeros((200, 200), np.uint8), 0.05, (0.0, 0.0, 0.0)))
     grid.add(0.01, 9.99)

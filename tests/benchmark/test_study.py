@@ -78,13 +78,13 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     zoo = tmp_path / "zoo"
     zoo.mkdir()
     (zoo / AGENT.name).symlink_to(AGENT)
-    settings = StudySettings(ss_episodes=1, heldout_scenes=2, heldout_episodes=1, sensor_episodes=3, n_boot=50,
+    settings = StudySettings(ss_episodes=1, heldout_scenes=3, heldout_episodes=1, sensor_episodes=3, n_boot=50,
                              workers=1, label="test")  # fmt: skip
-    path = run_study(["sslocal", "norms", "sensors"], settings, tmp_path / "out", zoo=zoo,
+    path = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
                      findings=tmp_path / "doc" / "findings.md", progress=False)  # fmt: skip
     assert check_numbers(path) >= 10
     text = path.read_text()
-    for name in ("sslocal", "norms", "sensors"):
+    for name in EXPERIMENTS:
         assert f"### {name}" in text
     tables = tmp_path / "doc" / "findings" / "tables"
     points = pd.read_csv(tables / "paper12_points.csv")
@@ -108,7 +108,7 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     assert (row["sr_low"], row["sr_high"]) == pytest.approx(
         wilson_interval(int((episodes["outcome"] == "success").sum()), 3))
     # a second call reuses every run and cache and writes the same numbers
-    again = run_study(["sslocal", "norms", "sensors"], settings, tmp_path / "out", zoo=zoo,
+    again = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
                       findings=tmp_path / "doc2" / "findings.md", progress=False)  # fmt: skip
     assert json.loads((again.parent / "findings" / "numbers.json").read_text()) == json.loads(
         (path.parent / "findings" / "numbers.json").read_text())
