@@ -18,7 +18,7 @@ import math
 import pandas as pd
 
 from benchmark.study.context import Study
-from benchmark.study.paper12 import Finding, _fmt, cite, trend
+from benchmark.study.paper12 import Finding, _count, _fmt, cite, trend
 from metrics.plots import plot_predictor_comparison
 from metrics.report import build_tables
 from metrics.stats import correlations
@@ -81,7 +81,7 @@ def heldout(study: Study) -> Finding:
          "cv_spearman_low": float("nan"), "cv_spearman_high": float("nan")})  # fmt: skip
     local_trend = trend(ss["spearman_low"], ss["spearman_high"], +1)
     measured = (
-        f"{int(ss['n'])} (agent, scene) points: {points['policy'].nunique()} agents in {int(ss['n_groups'])} "
+        f"{int(ss['n'])} (agent, scene) points: {_count(points['policy'].nunique(), 'agent')} in {int(ss['n_groups'])} "
         f"procedural-v0 test scenes. Spearman of SR with SS_local (constant maps skipped) {_fmt(ss['spearman'])} "
         f"[{_fmt(ss['spearman_low'])}, {_fmt(ss['spearman_high'])}]: SR falling with SS_local {local_trend}. The "
         f"strongest single measure by |Spearman| is {best['predictor']}, {_fmt(best['spearman'])} "

@@ -154,16 +154,18 @@ def sslocal(study: Study) -> Finding:
     mean_trend = trend(skip["spearman_low"], skip["spearman_high"], +1)
     spread_word = trend(spread_skip["low"], spread_skip["high"], -1)
     occupied = bins[bins["n"] > 0]
+    agents = _count(points["agent"].nunique(), "agent")
+    rho = f"{_fmt(skip['spearman'])}, 95 % scene-bootstrap CI [{_fmt(skip['spearman_low'])}, " \
+          f"{_fmt(skip['spearman_high'])}]"
+    rho_cv = f"{_fmt(opencv['spearman'])} [{_fmt(opencv['spearman_low'])}, {_fmt(opencv['spearman_high'])}]"
+    slope = f"{_fmt(spread_skip['slope'])} [{_fmt(spread_skip['low'])}, {_fmt(spread_skip['high'])}]"
     measured = (
-        f"{int(skip['n'])} (agent, scene) points of {points['agent'].nunique()} agents in {int(skip['n_scenes'])} "
-        f"scenes. Spearman of SR with SS_local (constant local maps skipped) {_fmt(skip['spearman'])}, 95 % "
-        f"scene-bootstrap CI [{_fmt(skip['spearman_low'])}, {_fmt(skip['spearman_high'])}]: the falling mean "
-        f"{mean_trend}. With OpenCV's rule (an empty map scores 1): {_fmt(opencv['spearman'])} "
-        f"[{_fmt(opencv['spearman_low'])}, {_fmt(opencv['spearman_high'])}]. Spread: the slope of |residual| on "
-        f"SS_local is {_fmt(spread_skip['slope'])} [{_fmt(spread_skip['low'])}, {_fmt(spread_skip['high'])}] (a "
-        f"negative slope is a spread that grows as SS_local falls): the growing spread {spread_word}. "
-        f"{len(occupied)} of the paper's 9 bins from 0.04 to -0.26 hold points; "
-        f"{int(bins['n'].sum())} of {int(skip['n'])} points fall inside that range."
+        f"{int(skip['n'])} (agent, scene) points of {agents} in {int(skip['n_scenes'])} scenes. Spearman of SR "
+        f"with SS_local (constant local maps skipped) {rho}: the falling mean {mean_trend}. With OpenCV's rule (an "
+        f"empty map scores 1): {rho_cv}. Spread: the slope of |residual| on SS_local is {slope} (a negative slope "
+        f"is a spread that grows as SS_local falls): the growing spread {spread_word}. {len(occupied)} of the "
+        f"paper's 9 bins from 0.04 to -0.26 hold points; {int(bins['n'].sum())} of {int(skip['n'])} points fall "
+        "inside that range."
     )
     numbers: dict[str, Any] = {}
     for key, rule, column in (("spearman", "skip", "spearman"), ("spearman_low", "skip", "spearman_low"),
