@@ -6,6 +6,9 @@ tuned. Each agent runs the split's fixed episodes with logging; per (agent, scen
 (against the agent's training scene, both degenerate rules), SS_global, l1, l2, the constant (empty) share of the
 local maps, the project's complexity measures and BARN's five (:func:`benchmark.analysis.complexity_for_run`).
 
+Verdict: SS_local "reproduces" as a transferability measure when SR rises with it (interval above 0) and no other
+measure is clearly stronger, "partly" when one is (its |Spearman| interval wholly above SS_local's).
+
 Two scores per predictor, both with 95 % scene-bootstrap intervals: the Spearman correlation of per-(agent, scene)
 SR with the predictor, and the leave-one-scene-out score of a binomial GLM on it (:func:`metrics.stats.
 compare_predictors`: held-out deviance explained and the Spearman of held-out predicted with observed SR).
@@ -64,6 +67,20 @@ def _tables(study: Study, split: str) -> dict[str, pd.DataFrame]:
     return tables
 
 
+def _verdict(ss: pd.Series, best: pd.Series, local_trend: str) -> str:
+    """``reproduces`` when SR rises with SS_local (its interval above 0) and no measure is clearly stronger;
+    ``partly`` when another measure's |Spearman| interval lies wholly above SS_local's interval; ``does not
+    reproduce`` when SS_local's interval includes 0 or lies below it; ``not tested`` when it is undefined."""
+    if not math.isfinite(ss["spearman"]):
+        return "not tested"
+    if local_trend != "holds":
+        return "does not reproduce"
+    low, high = abs(best["spearman_low"]), abs(best["spearman_high"])
+    same_sign = best["spearman_low"] * best["spearman_high"] > 0
+    stronger = best["predictor"] != "ss_local" and same_sign and min(low, high) > ss["spearman_high"]
+    return "partly" if stronger else "reproduces"
+
+
 def heldout(study: Study) -> Finding:
     """Every predictor's Spearman and leave-one-scene-out score on the held-out split."""
     tables = heldout_tables(study)
@@ -100,7 +117,6 @@ def heldout(study: Study) -> Finding:
         "heldout",
         "SS_local \"quantif[ies] the navigation transferability\" of a trained policy to a test scene (Sec. III); "
         "tested here on 50 generated scenes no part of the toolkit was tuned on",
-        measured, ("not tested" if not math.isfinite(ss["spearman"]) else
-                   "reproduces" if local_trend == "holds" else "does not reproduce"), numbers, [figure.name],
+        measured, _verdict(ss, best, local_trend), numbers, [figure.name],
         ["heldout_correlations", "heldout_comparison", "heldout_points"],
     )
