@@ -12,9 +12,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from benchmark import cli as benchmark_cli
-from benchmark import plot_cli
+from benchmark import plot_cli, study_cli
 from benchmark.agents import cli as agents_cli
-from benchmark.study import cli as study_cli
 from leaderboard import cli as leaderboard_cli
 from metrics.errors import ScenebenchError
 from scenegen import cli as scenegen_cli

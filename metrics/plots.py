@@ -23,6 +23,7 @@ from matplotlib.ticker import MaxNLocator
 
 __all__ = [
     "plot_binned",
+    "plot_observations",
     "plot_per_scene",
     "plot_predictor_comparison",
     "plot_ranking",
@@ -204,4 +205,28 @@ def plot_ranking(ranking: pd.DataFrame, path: Path) -> Path:
     ax.set_ylabel("pooled success rate")
     ax.set_ylim(0, 1.05)
     ax.set_title("difficulty ranking (easy → hard)")
+    return _save(fig, path)
+
+
+def plot_observations(table: pd.DataFrame, path: Path) -> Path:
+    """Fig. "comp": mean +- std over agents of SR, and mean navigation time, per (algorithm, observation) against
+    SS_global, one line each.
+
+    Args:
+        table: One row per (``kind``, ``observation``, ``scene``) with ``ss_global``, ``sr_mean``, ``sr_std`` and
+            ``time_mean`` (s).
+        path: PNG to write.
+    """
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
+    for (kind, obs), g in table.groupby(["kind", "observation"]):
+        g = g.sort_values("ss_global")
+        axes[0].errorbar(g["ss_global"], g["sr_mean"], yerr=g["sr_std"].fillna(0), fmt="o-", capsize=2,
+                         label=f"{kind}/{obs}")  # fmt: skip
+        axes[1].plot(g["ss_global"], g["time_mean"], "o-", label=f"{kind}/{obs}")
+    axes[0].set_ylabel("success rate, mean ± std over agents")
+    axes[1].set_ylabel("navigation time of successes, s")
+    for ax in axes:
+        ax.set_xlabel("SS_global to the training scene")
+        ax.invert_xaxis()
+    _outside_legend(axes[1], title="algorithm/observation")
     return _save(fig, path)

@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from benchmark.study.context import Study
-from metrics.plots import plot_binned, plot_per_scene, plot_sr_vs_metrics, plot_sr_vs_ss_local
+from metrics.plots import plot_binned, plot_observations, plot_per_scene, plot_sr_vs_metrics, plot_sr_vs_ss_local
 from metrics.stats import binned, correlations, spread_trend, success_rates
 
 __all__ = ["Finding", "cite", "norms", "observations", "paper12_points", "sslocal", "trend", "verdict"]
@@ -243,7 +243,7 @@ def observations(study: Study) -> Finding:
                      "sr_mean": float(g["sr_mean"].mean())})  # fmt: skip
     trends = pd.DataFrame(rows)
     study.write_table(trends, "observations_trend")
-    figure = _plot_observations(table, study.figure("observations"))
+    figure = plot_observations(table, study.figure("observations"))
     present = sorted(set(points["observation"]))
     missing = [o for o in OBSERVATION_GROUPS if o not in present]
     words = [f"{r.kind}/{r.observation} ({_count(r.agents, 'agent')}): mean SR {_fmt(r.sr_mean)}, Spearman of "
@@ -263,23 +263,3 @@ def observations(study: Study) -> Finding:
         measured, "not tested" if not tested else "see table", numbers, [figure.name],
         ["observations", "observations_trend"],
     )
-
-
-def _plot_observations(table: pd.DataFrame, path):
-    import matplotlib.pyplot as plt
-
-    from metrics.plots import _save
-
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
-    for (kind, obs), g in table.groupby(["kind", "observation"]):
-        g = g.sort_values("ss_global")
-        axes[0].errorbar(g["ss_global"], g["sr_mean"], yerr=g["sr_std"].fillna(0), fmt="o-", capsize=2,
-                         label=f"{kind}/{obs}")  # fmt: skip
-        axes[1].plot(g["ss_global"], g["time_mean"], "o-", label=f"{kind}/{obs}")
-    axes[0].set_ylabel("success rate, mean ± std over agents")
-    axes[1].set_ylabel("navigation time of successes, s")
-    for ax in axes:
-        ax.set_xlabel("SS_global to the training scene")
-        ax.invert_xaxis()
-    axes[1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7)
-    return _save(fig, path)
