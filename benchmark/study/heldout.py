@@ -43,16 +43,17 @@ def _tables(study: Study, split: str) -> dict[str, pd.DataFrame]:
     scenes = tuple(s.id for s in load_suite(HELDOUT_SUITE).split(split))
     if study.settings.heldout_scenes is not None:
         scenes = scenes[: study.settings.heldout_scenes]
-    episodes, similarity, complexity = [], [], []
+    episodes, similarity, run_dirs = [], [], []
     experiment = "heldout" if split == HELDOUT_SPLIT else f"split-{split}"
     for agent in study.zoo:
         run_dir = study.run(agent, experiment, HELDOUT_SUITE, scenes, study.settings.heldout_episodes)
         episodes.append(study.episodes(agent, run_dir))
         similarity.append(study.similarity(agent, run_dir))
-        complexity.append(study.complexity(run_dir))
+        run_dirs.append(run_dir)
     sim = pd.concat(similarity, ignore_index=True)
     sim = sim.assign(ss_local=sim["ss_local_skip"])
-    cx = pd.concat(complexity, ignore_index=True).groupby("scene", as_index=False).first()
+    # every agent ran the same scenes and fixed episodes, so one run's complexity (along those episodes) is all
+    cx = study.complexity(run_dirs[0])
     all_episodes = pd.concat(episodes, ignore_index=True)
     tables = build_tables(all_episodes, sim, cx, seed=study.settings.seed, n_boot=study.settings.n_boot)
     tables["episodes"] = all_episodes
