@@ -119,6 +119,12 @@ class TD3Config:
     """Training scene id."""
     observation: str = "local_map"
     """Observation name; ``local_map`` feeds the critic (M, M_a) (5 channels), others concatenate V_a."""
+    curriculum: str | None = None
+    """Path of a ``curriculum.json``, as for DQN: train on its stages in order instead of ``scene``."""
+    curriculum_window: int = 50
+    """Training episodes the curriculum's success rate is measured over."""
+    curriculum_threshold: float = 0.8
+    """Success rate over the window that advances the curriculum to its next stage."""
     seed: int = 0
     """Seeds the network initialisation, exploration noise, minibatch sampling and the training episodes."""
     total_steps: int = 300_000

@@ -85,8 +85,6 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
         raise AgentConfigError(f"--num-envs {config.num_envs!r} must be an integer >= 1")
     if config.curriculum:  # a bad curriculum is refused before the agent folder exists (it would block the rerun)
         load_curriculum(config.curriculum)
-        if config.num_envs != 1:
-            raise AgentConfigError(f"--curriculum trains one env; got --num-envs {config.num_envs} (use 1)")
     resuming = prepare_folder(out, config, resume)
     torch.set_num_threads(config.torch_threads)
     device = torch.device(config.device)
@@ -124,12 +122,16 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
         for group in optimizer.param_groups:
             group.update(fast)  # a loaded state sets `fused` back to its default
         set_learning_rate(optimizer, config.learning_rate)
+        if curriculum is not None:
+            curriculum.restore(state["episode"], state.get("curriculum"), envs)
         run.restore(state)
         buffer.load(out / "checkpoints" / "latest_replay.npz")
 
     def checkpoint() -> None:
         state = {"q": q_network.state_dict(), "target": target_network.state_dict(),
                  "optimizer": optimizer.state_dict(), **run.state()}  # fmt: skip
+        if curriculum is not None:
+            state["curriculum"] = curriculum.state()
         run.save_checkpoint(state, {"q": state["q"]}, buffer)
 
     observations = run.start(resuming, progress, config.seed)
@@ -181,7 +183,7 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
                 if terminated or truncated:
                     run.end_episode(i, info, epsilon)
                     if curriculum is not None:
-                        env = envs[i] = curriculum.next_env(run.episode, info["outcome"] == "success", env)
+                        env = envs[i] = curriculum.next_env(run.episode, info["outcome"] == "success", i)
                     observations[i], _ = env.reset()
                     if run.checkpoint_due():
                         checkpoint()

@@ -11,7 +11,8 @@ action whose std decays linearly from ``start_noise`` to ``end_noise`` (fraction
 random episodes. Randomness, checkpoints and ``resume`` as in :mod:`benchmark.agents.dqn`, and so are several
 envs in lock-step (``num_envs``: every env's exploration draws in env order, one batched actor pass, then the
 single-env body per env; one env is the single-env loop) and the opt-in ``fast_kernels`` (NHWC after the first
-convolution of every network, fused Adam, the actor's step through :meth:`TD3Critic.linear_in_action`).
+convolution of every network, fused Adam, the actor's step through :meth:`TD3Critic.linear_in_action`) and
+``curriculum`` (:mod:`benchmark.agents.curriculum`).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ import torch.nn.functional as F
 
 from benchmark.agents.bookkeeping import Bookkeeping, env_seed, stack_observations
 from benchmark.agents.config import AgentConfigError, TD3Config
+from benchmark.agents.curriculum import Curriculum
 from benchmark.agents.folder import (
     interrupted,
     load_checkpoint,
@@ -44,6 +46,7 @@ from benchmark.agents.networks import (
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.env import TD3_HIGH, TD3_LOW, NavEnv, RewardConfig
 from benchmark.observations import local_map_action
+from scenegen.curriculum import load_curriculum
 
 __all__ = ["train_td3"]
 
@@ -53,6 +56,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     out = Path(out)
     if not (isinstance(config.num_envs, int) and config.num_envs >= 1):
         raise AgentConfigError(f"--num-envs {config.num_envs!r} must be an integer >= 1")
+    if config.curriculum:  # a bad curriculum is refused before the agent folder exists (it would block the rerun)
+        load_curriculum(config.curriculum)
     resuming = prepare_folder(out, config, resume)
     torch.set_num_threads(config.torch_threads)
     device = torch.device(config.device)
@@ -63,14 +68,17 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     half_range_t = torch.as_tensor(half_range, device=device)
     low_t, high_t = torch.as_tensor(low, device=device), torch.as_tensor(high, device=device)
 
-    reward = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision,
+    reward_config = RewardConfig(config.reward_step, config.reward_success, config.reward_nav, config.reward_collision,
                            config.reward_progress)
-    envs = [
-        NavEnv(config.suite, config.scene, observation=config.observation, action="td3", max_steps=config.max_steps,
-               seed=env_seed(config.seed, i), reward=reward)
-        for i in range(config.num_envs)
-    ]  # fmt: skip
+
+    def make_env(suite: str, scene: str, index: int = 0) -> NavEnv:
+        return NavEnv(suite, scene, observation=config.observation, action="td3", max_steps=config.max_steps,
+                      seed=env_seed(config.seed, index), reward=reward_config)  # fmt: skip
+
+    envs = [make_env(config.suite, config.scene, i) for i in range(config.num_envs)]
     env = envs[0]
+    curriculum = Curriculum(config, out, make_env, rng) if config.curriculum else None
+    train_key = (env.suite.name, env.suite_scene.id)
     space = env.observation_space
     actor = init_parameters(TD3Actor(config.observation, space), generator).to(device)
     critic1 = init_parameters(TD3Critic(config.observation, space), generator).to(device)
@@ -110,12 +118,16 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                 group.update(fast)  # a loaded state sets `fused` back to its default
         set_learning_rate(actor_optimizer, config.actor_learning_rate)
         set_learning_rate(critic_optimizer, config.critic_learning_rate)
+        if curriculum is not None:
+            curriculum.restore(state["episode"], state.get("curriculum"), envs)
         run.restore(state)
         updates = state["updates"]
         buffer.load(out / "checkpoints" / "latest_replay.npz")
 
     def checkpoint() -> None:
         state = {**{name: module.state_dict() for name, module in modules.items()}, **run.state(), "updates": updates}
+        if curriculum is not None:
+            state["curriculum"] = curriculum.state()
         run.save_checkpoint(state, {"actor": state["actor"], "critic1": state["critic1"], "critic2": state["critic2"]},
                             buffer)  # fmt: skip
 
@@ -145,7 +157,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
                     break
                 obs, action, noise = observations[i], actions[i], noises[i]
                 next_obs, reward, terminated, truncated, info = env.step(action)
-                run.step(i, reward, info)
+                # a curriculum visits other scenes too: only the training scene's steps count as visits
+                run.step(i, reward, info, visit=(env.suite.name, env.suite_scene.id) == train_key)
                 buffer.add(obs, action, reward, 0.0 if terminated else config.gamma, next_obs)
                 observations[i] = next_obs
 
@@ -200,6 +213,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
 
                 if terminated or truncated:
                     run.end_episode(i, info, noise)
+                    if curriculum is not None:
+                        env = envs[i] = curriculum.next_env(run.episode, info["outcome"] == "success", i)
                     observations[i], _ = env.reset()
                     if run.checkpoint_due():
                         checkpoint()
@@ -208,4 +223,6 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     save_torch({"actor": actor.state_dict(), "critic1": critic1.state_dict(), "critic2": critic2.state_dict()},
                out / "model.pt")  # fmt: skip
     run.close()
+    if curriculum is not None:
+        curriculum.close()
     return out

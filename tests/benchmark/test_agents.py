@@ -26,6 +26,7 @@ from benchmark.agents.visits import VisitGrid
 from benchmark.env import DQN_ACTIONS, NavEnv
 from benchmark.observations import get_observation
 from benchmark.policies import check_policy, load_policy
+from scenegen.curriculum import CurriculumSchedule
 from scenegen.mapio import OccupancyMap
 from scenegen.suites import write_suite
 from tests.benchmark.test_world import box_room
@@ -352,6 +353,39 @@ def test_the_trainer_advances_curriculum_stages_when_the_threshold_is_met(tmp_pa
     # Visits only count the config's own training scene ("room"), i.e. the first two episodes.
     curve = read_curve(out)
     assert int(np.load(out / "visits.npy").sum()) == sum(int(r["steps"]) for r in curve[:2])
+
+
+def test_td3_follows_a_curriculum_with_several_envs_and_resumes_in_the_stage_it_reached(tmp_path):
+    # Three one-scene stages, window 2, threshold 0: the stage advances after every second finished episode, in the
+    # order the two lock-step envs finish them; the recorded stages must be the schedule's, also across a resume.
+    rooms = [dataclasses.replace(box_room(4.0), id=name) for name in ("room", "room2", "room3")]
+    suite = write_suite(tmp_path / "s", "three", rooms, episodes_per_scene=2)
+    curriculum = {
+        "format": "scenebench-curriculum", "version": 1, "reference": "", "order": "complexity", "params": {},
+        "stages": [{"stage": k, "scenes": [{"id": r.id, "suite": str(suite)}]} for k, r in enumerate(rooms)],
+    }  # fmt: skip
+    (tmp_path / "curriculum.json").write_text(json.dumps(curriculum))
+    extra = ["--curriculum", str(tmp_path / "curriculum.json"), "--curriculum-window", "2",
+             "--curriculum-threshold", "0.0", "--max-steps", "30", "--num-envs", "2"]  # fmt: skip
+    out = train(suite, "td3", tmp_path / "agent", 260, *extra)
+    checkpoint_episode = torch.load(out / "checkpoints" / "latest.pt", weights_only=False)["episode"]
+    with (out / "curriculum.csv").open(newline="") as f:
+        before = list(csv.DictReader(f))
+    assert int(before[-1]["stage"]) == 2 and checkpoint_episode >= 4  # the checkpoint lies in the last stage
+    train(suite, "td3", out, 520, *extra, "--resume")
+    with (out / "curriculum.csv").open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert rows[:checkpoint_episode] == before[:checkpoint_episode]
+    assert [int(r["episode"]) for r in rows] == list(range(1, len(rows) + 1)) and len(rows) > len(before)
+    schedule = CurriculumSchedule(curriculum, window=2, threshold=0.0)
+    for row in rows:
+        advanced = schedule.record(row["success"] == "1")
+        assert (int(row["stage"]), row["advanced"] == "1") == (schedule.stage, advanced)
+        assert row["scene"] == rooms[schedule.stage].id
+    assert [int(r["stage"]) for r in rows[:4]] == [0, 1, 1, 2]
+    assert {r["slot"] for r in rows} == {"0", "1"}
+    # Visits count only the config's own training scene ("room"): its steps are some, not all, of the 520.
+    assert 0 < int(np.load(out / "visits.npy").sum()) < 520
 
 
 def test_select_ships_the_best_checkpoint_on_validation_episodes_and_keeps_the_last(room_suite, tmp_path):
