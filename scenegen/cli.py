@@ -339,7 +339,12 @@ def _cmd_curriculum(args: argparse.Namespace) -> int:
     )
 
     cache = SimilarityCache(args.cache)
-    pool = resolve_pool(args.pool)
+    pool, seen = [], set()
+    for spec in args.pool:  # several --pool specs mix suites; a scene named twice counts once
+        for scene in resolve_pool(spec):
+            if (scene.suite, scene.id, str(scene.path)) not in seen:
+                seen.add((scene.suite, scene.id, str(scene.path)))
+                pool.append(scene)
     start = time.perf_counter()
     if args.cover:
         tests = resolve_pool(args.cover)
@@ -347,7 +352,7 @@ def _cmd_curriculum(args: argparse.Namespace) -> int:
         data = {
             "format": "scenebench-cover",
             "version": 1,
-            "pool": args.pool,
+            "pool": args.pool[0] if len(args.pool) == 1 else args.pool,
             "tests": args.cover,
             "objective": args.objective,
             "budget": args.budget,
@@ -374,6 +379,7 @@ def _cmd_curriculum(args: argparse.Namespace) -> int:
             args.complexity,
             cache,
             progress=True,
+            reference_first=args.reference_first,
         )
         for stage in data["stages"]:
             print(
@@ -392,8 +398,11 @@ def _cmd_curriculum(args: argparse.Namespace) -> int:
 def register_curriculum(sub: argparse._SubParsersAction) -> None:
     """Adds ``curriculum``."""
     cur = sub.add_parser("curriculum", help="order training scenes by similarity/complexity, or pick a cover set")
-    cur.add_argument("--pool", required=True, help="SUITE, SUITE:SPLIT or a folder of scene folders")
+    cur.add_argument("--pool", required=True, action="append",
+                     help="SUITE, SUITE:SPLIT or a folder of scene folders; repeat it to mix suites")  # fmt: skip
     cur.add_argument("--reference", default=None, help="SUITE/SCENE the order refers to (e.g. paper12-v0/a)")
+    cur.add_argument("--reference-first", action="store_true",
+                     help="a first stage of the reference scene alone, then the ordered pool")  # fmt: skip
     cur.add_argument("--order", choices=("similarity", "complexity", "mixed"), default="similarity")
     cur.add_argument("--complexity", default="blocked_share", help="complexity measure (default blocked_share)")
     cur.add_argument("--stages", type=int, default=3)

@@ -206,6 +206,7 @@ def build_curriculum(
     stride: int = 20,
     angle_step: int = 10,
     progress: bool = False,
+    reference_first: bool = False,
 ) -> dict[str, Any]:
     """A curriculum as the ``curriculum.json`` object (see the module docstring).
 
@@ -218,6 +219,8 @@ def build_curriculum(
         complexity: Scene -> complexity value (higher = harder); needed for ``complexity`` and ``mixed``.
         complexity_name: Name of the measure, recorded in the file.
         cache: SS_global cache (default: the user cache file).
+        reference_first: Put the reference scene alone in a first stage (``rank`` -1) before the ``stages`` stages
+            of the ordered pool: a curriculum that starts in the scene the agent is meant for, then widens.
     """
     if order not in ("similarity", "complexity", "mixed"):
         raise ScenegenError(f"--order {order!r} is unknown; use similarity, complexity or mixed")
@@ -237,7 +240,12 @@ def build_curriculum(
         comp_rank = np.argsort(np.argsort(comps, kind="stable"), kind="stable")
         ordered = np.lexsort((sim_rank, (sim_rank + comp_rank) / 2.0))
     out_stages = []
-    for k, chunk in enumerate(np.array_split(ordered, stages)):
+    if reference_first:
+        own = similarity_to(reference, [reference], cache, window=window, stride=stride, angle_step=angle_step)
+        out_stages.append({"stage": 0, "scenes": [{
+            "id": reference.id, "suite": reference.suite, "path": str(reference.path), "ss_global": float(own[0]),
+            "complexity": None if complexity is None else float(complexity(reference)), "rank": -1}]})  # fmt: skip
+    for k, chunk in enumerate(np.array_split(ordered, stages), start=len(out_stages)):
         out_stages.append(
             {
                 "stage": k,
@@ -265,6 +273,7 @@ def build_curriculum(
             "stride": stride,
             "angle_step": angle_step,
             "complexity": complexity_name or None,
+            "reference_first": reference_first,
         },
         "stages": out_stages,
     }

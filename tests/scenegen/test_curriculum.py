@@ -77,6 +77,19 @@ def test_similarity_scores_are_the_library_values_and_cached(cache: SimilarityCa
     assert again.hits == 4 and again.misses == 0
 
 
+def test_a_curriculum_can_start_in_its_reference_scene_and_keeps_the_pool_order_after_it(cache) -> None:
+    pool = small_pool(6)
+    reference = PoolScene("ref", Path("."), "paper12-v0", pool[2].grid)
+    plain = build_curriculum(pool, reference, "similarity", stages=2, cache=cache)
+    first = build_curriculum(pool, reference, "similarity", stages=2, cache=cache, reference_first=True)
+    assert [s["stage"] for s in first["stages"]] == [0, 1, 2]
+    (own,) = first["stages"][0]["scenes"]
+    assert (own["id"], own["suite"], own["rank"]) == ("ref", "paper12-v0", -1)
+    assert own["ss_global"] == pytest.approx(ss_global(reference.grid, reference.grid).score, abs=1e-12)
+    assert [st["scenes"] for st in first["stages"][1:]] == [st["scenes"] for st in plain["stages"]]
+    assert first["params"]["reference_first"] and not plain["params"]["reference_first"]
+
+
 def test_greedy_cover_finds_the_known_optimum_and_beats_random() -> None:
     # Test scene j is covered (0.9) only by pool scene 2j; odd pool scenes are decoys at 0.25 for every test.
     tests, pool = 4, 10
@@ -188,6 +201,18 @@ def test_curriculum_cli_writes_a_loadable_file(tmp_path: Path, capsys) -> None:
     data = load_curriculum(out)
     assert data["order"] == "similarity" and sum(len(s["scenes"]) for s in data["stages"]) == 3
     json.loads(out.read_text())
+    # two pools mix (a scene given twice counts once), and the reference can come first
+    other = tmp_path / "other"
+    assert main(["generate", "--family", "clutter", "--set", "width_m=4", "--set", "height_m=4", "--seed", "9",
+                 "--out", str(other)]) == 0  # fmt: skip
+    mixed = tmp_path / "mixed.json"
+    assert main(["curriculum", "--pool", str(pool_dir), "--pool", str(other), "--pool", str(pool_dir),
+                 "--reference", str(ref), "--reference-first", "--stages", "2", "--out", str(mixed),
+                 "--cache", str(tmp_path / "c.jsonl")]) == 0  # fmt: skip
+    data = load_curriculum(mixed)
+    ids = [s["path"] for st in data["stages"][1:] for s in st["scenes"]]
+    assert len(data["stages"]) == 3 and len(ids) == len(set(ids)) == 4
+    assert data["stages"][0]["scenes"][0]["path"] == str(ref)
 
 
 def test_bad_curriculum_input_is_refused(tmp_path: Path, cache: SimilarityCache) -> None:
