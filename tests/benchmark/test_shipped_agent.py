@@ -16,7 +16,7 @@ from benchmark.results import summarize
 from benchmark.runner import RunConfig, run
 
 AGENTS = Path(__file__).resolve().parents[2] / "data" / "agents"
-SHIPPED = ("dqn-local-map-a", "dqn-local-map-a-s1", "td3-local-map-a", "td3-local-map-a-s1")
+SHIPPED = ("dqn-local-map-a", "dqn-local-map-a-s1", "td3-local-map-a", "td3-local-map-a-s1", "td3-local-map-a-s2")
 
 
 @pytest.mark.parametrize("name", SHIPPED)
