@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from benchmark.study.barn import barn
 from benchmark.study.context import Study, StudySettings
 from benchmark.study.findings import write_findings
 from benchmark.study.heldout import heldout
@@ -32,6 +33,7 @@ EXPERIMENTS: dict[str, Callable[[Study], Finding]] = {
     "sensors": sensors,
     "heldout": heldout,
     "transfer": transfer,
+    "barn": barn,
 }
 """Experiments by name, in the order ``all`` runs them."""
 

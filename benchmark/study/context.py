@@ -37,6 +37,7 @@ class StudySettings:
         heldout_scenes: Scenes of procedural-v0's ``test`` split (its first K; None: all 50).
         heldout_episodes: Episodes per held-out scene (of the suite's fixed 20).
         sensor_episodes: Episodes of scene ``a`` per LiDAR setting (Table II).
+        barn_worlds: BARN worlds of ``barn-v0`` (K evenly spaced over its 300; None: all), one episode each.
         n_boot: Bootstrap resamples of every interval.
         seed: Seed of every bootstrap.
         workers: Runner and matcher processes.
@@ -47,6 +48,7 @@ class StudySettings:
     heldout_scenes: int | None = None
     heldout_episodes: int = 20
     sensor_episodes: int = 100
+    barn_worlds: int | None = None
     n_boot: int = 2000
     seed: int = 0
     workers: int = 2
@@ -60,15 +62,17 @@ class StudySettings:
     @classmethod
     def quick(cls, workers: int = 2) -> StudySettings:
         """The same pipeline on a slice (~10 minutes on 2 cores for a zoo of five agents)."""
-        return cls(ss_episodes=8, heldout_scenes=12, heldout_episodes=4, sensor_episodes=10, n_boot=500,
+        return cls(ss_episodes=8, heldout_scenes=12, heldout_episodes=4, sensor_episodes=10, barn_worlds=10, n_boot=500,
                    workers=workers, label="quick")  # fmt: skip
 
     def describe(self) -> str:
         """One line of the sizes, for every paragraph and the findings' header."""
         held = "all 50" if self.heldout_scenes is None else f"the first {self.heldout_scenes}"
+        barn = "all 300" if self.barn_worlds is None else f"{self.barn_worlds} evenly spaced"
         return (f"{self.label} settings: SS_local from {self.ss_episodes} logged episodes per paper12-v0 scene (SR "
                 f"from each agent's 100), {held} procedural-v0 test scenes x {self.heldout_episodes} episodes, "
-                f"{self.sensor_episodes} episodes per LiDAR setting, {self.n_boot} scene-bootstrap resamples")
+                f"{self.sensor_episodes} episodes per LiDAR setting, {barn} BARN worlds x 1 episode, {self.n_boot} "
+                f"scene-bootstrap resamples")
 
 
 @dataclass
@@ -101,16 +105,19 @@ class Study:
         return p
 
     def run(self, agent: ZooAgent, experiment: str, suite: str, scenes: tuple[str, ...] | None, episodes: int,
-            mcap: bool = True, tag: str = "", policy_kwargs: dict[str, Any] | None = None) -> Path:  # fmt: skip
-        """The run folder of ``agent`` on (``suite``, ``scenes``, first ``episodes``), run or resumed as needed."""
+            mcap: bool = True, tag: str = "", policy_kwargs: dict[str, Any] | None = None,
+            suite_root: str | None = None, robot: str | None = None) -> Path:  # fmt: skip
+        """The run folder of ``agent`` on (``suite``, ``scenes``, first ``episodes``), run or resumed as needed
+        (``suite_root``: where a named suite is built, default the shipped one; ``robot``: a robot preset instead of
+        the suite protocol's)."""
         out = self.out / "runs" / experiment / (agent.name + (f"-{tag}" if tag else ""))
         # A worker process costs ~6 s to start (torch, PyBullet): a short run is faster in this process. The zoo's
         # agents are the project's own networks, so they run in the worker (isolate=False) without a sandbox.
-        total = episodes * len(scenes if scenes is not None else load_suite(suite).scenes)
+        total = episodes * len(scenes if scenes is not None else load_suite(suite, suite_root).scenes)
         workers = 1 if total <= SMALL_RUN_EPISODES else self.settings.workers
         cfg = RunConfig(suite=suite, policy=agent.policy, out=out, scenes=scenes, episodes=episodes, workers=workers,
                         mcap=mcap, resume=(out / "manifest.json").exists(), isolate=False,
-                        policy_kwargs=dict(policy_kwargs or {}))  # fmt: skip
+                        policy_kwargs=dict(policy_kwargs or {}), suite_root=suite_root, robot=robot)  # fmt: skip
         return run(cfg, progress=self.progress)
 
     def similarity(self, agent: ZooAgent, run_dir: Path) -> pd.DataFrame:

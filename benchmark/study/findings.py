@@ -34,6 +34,8 @@ SETUP_DIFFERENCES = (
     "counts (the paper leaves it open), and constant (empty) local maps are left out of the mean by default (under "
     "OpenCV's rule they score 1, a perfect match); both rules are reported.",
     "Held-out split: procedural-v0's test scenes are generated, not hand-made; the paper has no held-out split.",
+    "BARN: the agents drive their own robot (the paper's 0.15 m disc) through BARN's worlds, not BARN's Jackal-sized "
+    "one, and each world has BARN's single episode, so each (agent, world) point is a success or a failure.",
 )
 """Differences between the paper's setup and the study's that could explain a gap (the findings list them)."""
 

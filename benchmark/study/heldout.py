@@ -27,7 +27,7 @@ from metrics.report import build_tables
 from metrics.stats import correlations
 from scenegen.suites import load_suite
 
-__all__ = ["HELDOUT_SPLIT", "HELDOUT_SUITE", "heldout"]
+__all__ = ["HELDOUT_SPLIT", "HELDOUT_SUITE", "heldout", "suite_tables", "transfer_verdict"]
 
 HELDOUT_SUITE = "procedural-v0"
 HELDOUT_SPLIT = "test"
@@ -36,25 +36,40 @@ HELDOUT_SPLIT = "test"
 def heldout_tables(study: Study, split: str = HELDOUT_SPLIT) -> dict[str, pd.DataFrame]:
     """The report tables (:func:`metrics.report.build_tables`) of the zoo on a procedural-v0 split (its first
     ``heldout_scenes`` scenes, ``heldout_episodes`` each), plus ``episodes``: the episode rows; cached per study."""
-    return study.memo(("split_tables", split), lambda: _tables(study, split))
-
-
-def _tables(study: Study, split: str) -> dict[str, pd.DataFrame]:
     scenes = tuple(s.id for s in load_suite(HELDOUT_SUITE).split(split))
     if study.settings.heldout_scenes is not None:
         scenes = scenes[: study.settings.heldout_scenes]
-    episodes, similarity, run_dirs = [], [], []
     experiment = "heldout" if split == HELDOUT_SPLIT else f"split-{split}"
+    return suite_tables(study, experiment, HELDOUT_SUITE, scenes, study.settings.heldout_episodes)
+
+
+def suite_tables(study: Study, experiment: str, suite: str, scenes: tuple[str, ...], episodes: int, *,
+                 suite_root: str | None = None, robot: str | None = None) -> dict[str, pd.DataFrame]:  # fmt: skip
+    """The report tables of every agent of the zoo on ``scenes`` of ``suite`` (first ``episodes`` each, run folders
+    under ``OUT/runs/<experiment>``), SS_local against each agent's training scene, plus ``episodes``; cached."""
+    key = ("suite_tables", experiment, suite, scenes, episodes, suite_root, robot)
+    return study.memo(key, lambda: _tables(study, experiment, suite, scenes, episodes, suite_root, robot))
+
+
+def _tables(study: Study, experiment: str, suite: str, scenes: tuple[str, ...], n_episodes: int,
+            suite_root: str | None, robot: str | None) -> dict[str, pd.DataFrame]:  # fmt: skip
+    episodes, similarity, run_dirs = [], [], []
     for agent in study.zoo:
-        run_dir = study.run(agent, experiment, HELDOUT_SUITE, scenes, study.settings.heldout_episodes)
+        run_dir = study.run(agent, experiment, suite, scenes, n_episodes, suite_root=suite_root, robot=robot)
         episodes.append(study.episodes(agent, run_dir))
         similarity.append(study.similarity(agent, run_dir))
         run_dirs.append(run_dir)
+    # A run folder may hold more than asked (a slice of a larger earlier run): only the asked scenes and episodes
+    # enter the tables (a scene's similarity comes from the local maps of all its logged episodes there).
+    wanted = set(scenes)
     sim = pd.concat(similarity, ignore_index=True)
-    sim = sim.assign(ss_local=sim["ss_local_skip"])
+    sim = sim[sim["scene"].isin(wanted)].assign(ss_local=lambda f: f["ss_local_skip"])
     # every agent ran the same scenes and fixed episodes, so one run's complexity (along those episodes) is all
     cx = study.complexity(run_dirs[0])
+    cx = cx[cx["scene"].isin(wanted)]
     all_episodes = pd.concat(episodes, ignore_index=True)
+    all_episodes = all_episodes[all_episodes["scene"].isin(wanted) & (all_episodes["episode"] < n_episodes)]
+    all_episodes = all_episodes.reset_index(drop=True)
     tables = build_tables(all_episodes, sim, cx, seed=study.settings.seed, n_boot=study.settings.n_boot)
     tables["episodes"] = all_episodes
     # OpenCV's degenerate rule next to the default one: an empty local map is a perfect match under it
@@ -68,7 +83,7 @@ def _tables(study: Study, split: str) -> dict[str, pd.DataFrame]:
     return tables
 
 
-def _verdict(ss: pd.Series, best: pd.Series, local_trend: str) -> str:
+def transfer_verdict(ss: pd.Series, best: pd.Series, local_trend: str) -> str:
     """``reproduces`` when SR rises with SS_local (its interval above 0) and no measure is clearly stronger;
     ``partly`` when another measure's |Spearman| interval lies wholly above SS_local's interval; ``does not
     reproduce`` when SS_local's interval includes 0 or lies below it; ``not tested`` when it is undefined."""
@@ -118,6 +133,6 @@ def heldout(study: Study) -> Finding:
         "heldout",
         "SS_local \"quantif[ies] the navigation transferability\" of a trained policy to a test scene (Sec. III); "
         "tested here on 50 generated scenes no part of the toolkit was tuned on",
-        measured, _verdict(ss, best, local_trend), numbers, [figure.name],
+        measured, transfer_verdict(ss, best, local_trend), numbers, [figure.name],
         ["heldout_correlations", "heldout_comparison", "heldout_points"],
     )

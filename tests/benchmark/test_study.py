@@ -16,6 +16,7 @@ import scipy.stats
 from benchmark.agents.config import AgentConfigError
 from benchmark.agents.policy import load_dqn_policy, load_td3_policy
 from benchmark.study import EXPERIMENTS, StudyError, StudySettings, load_zoo, run_study
+from benchmark.study.barn import barn_worlds
 from benchmark.study.paper12 import trend, verdict
 from metrics.stats import wilson_interval
 
@@ -65,6 +66,17 @@ def test_a_local_map_agent_takes_another_lidar_at_deployment_and_a_vector_agent_
         load_td3_policy(AGENT, beams=0)
 
 
+def test_a_barn_slice_spans_the_numbering_and_the_full_study_takes_every_world():
+    ids = tuple(f"world_{i:03d}" for i in range(300))
+    assert barn_worlds(ids, None) == ids
+    assert barn_worlds(ids, 300) == ids
+    assert barn_worlds(ids, 3) == ("world_000", "world_150", "world_299")
+    picked = barn_worlds(ids, 20)
+    assert len(set(picked)) == 20 and picked[0] == "world_000" and picked[-1] == "world_299"
+    gaps = np.diff([int(w[-3:]) for w in picked])
+    assert gaps.min() >= 15 and gaps.max() <= 16
+
+
 def test_an_empty_zoo_and_an_unknown_experiment_are_clear_errors(tmp_path):
     with pytest.raises(StudyError, match="no agent folder"):
         load_zoo(tmp_path)
@@ -78,8 +90,8 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     zoo = tmp_path / "zoo"
     zoo.mkdir()
     (zoo / AGENT.name).symlink_to(AGENT)
-    settings = StudySettings(ss_episodes=1, heldout_scenes=3, heldout_episodes=1, sensor_episodes=3, n_boot=50,
-                             workers=1, label="test")  # fmt: skip
+    settings = StudySettings(ss_episodes=1, heldout_scenes=3, heldout_episodes=1, sensor_episodes=3, barn_worlds=3,
+                             n_boot=50, workers=1, label="test")  # fmt: skip
     path = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
                      findings=tmp_path / "doc" / "findings.md", progress=False)  # fmt: skip
     assert check_numbers(path) >= 10
@@ -107,6 +119,13 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     assert len(episodes) == 3 and row["n"] == 3
     assert (row["sr_low"], row["sr_high"]) == pytest.approx(
         wilson_interval(int((episodes["outcome"] == "success").sum()), 3))
+    # BARN: three worlds spread over the numbering, one episode each, driven as the agent's own robot; SR recounted
+    barn_runs = tmp_path / "out" / "runs" / "barn" / AGENT.name
+    barn_episodes = pd.read_csv(barn_runs / "episodes.csv")
+    assert sorted(barn_episodes["scene"]) == ["world_000", "world_150", "world_299"]
+    assert json.loads((barn_runs / "manifest.json").read_text())["config"]["robot"] == "paper"
+    barn_sr = pd.read_csv(tables / "barn_sr.csv")
+    assert barn_sr["sr"].tolist() == pytest.approx([(barn_episodes["outcome"] == "success").mean()])
     # a second call reuses every run and cache and writes the same numbers
     again = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
                       findings=tmp_path / "doc2" / "findings.md", progress=False)  # fmt: skip
