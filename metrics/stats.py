@@ -332,8 +332,17 @@ def _rows_spearman(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return _rows_pearson(scipy.stats.rankdata(a, axis=1), scipy.stats.rankdata(b, axis=1))
 
 
+_KENDALL_PAIRS_MAX = 256
+"""Rows longer than this go through scipy's O(n log n) tau-b one by one: the vectorised pair comparison below holds
+n^2 signs per row (1,500 points: 2.2 M a row, ~1 GB for 64 rows), which made a bootstrap of 2,000 rows take hours."""
+
+
 def _rows_kendall(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Kendall's tau-b of each row pair (as scipy.stats.kendalltau): (C - D) / sqrt((n0 - n1)(n0 - n2))."""
+    if a.shape[1] > _KENDALL_PAIRS_MAX:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # a constant resample: nan, as below
+            return np.array([scipy.stats.kendalltau(ra, rb).statistic for ra, rb in zip(a, b, strict=True)])
     out = np.empty(len(a))
     iu = np.triu_indices(a.shape[1], 1)
     n0 = len(iu[0])

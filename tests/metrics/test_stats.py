@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pandas as pd
@@ -12,6 +13,7 @@ import statsmodels.api as sm
 from statsmodels.stats.proportion import proportion_confint
 
 from metrics.stats import (
+    _rows_kendall,
     binned,
     compare_predictors,
     correlations,
@@ -197,3 +199,18 @@ def test_scene_bootstrap_keeps_a_scene_together() -> None:
     assert (tripled["spearman_low"], tripled["spearman_high"]) == pytest.approx(
         (once["spearman_low"], once["spearman_high"]))  # fmt: skip
     assert tripled["n_groups"] == 10
+
+
+@pytest.mark.parametrize("n", [40, 600])
+def test_bootstrap_kendall_rows_equal_scipys_tau_b_on_both_paths(n: int) -> None:
+    # Ties on both sides (integers), a constant row: scipy's tau-b row by row is the reference for either path.
+    rng = np.random.default_rng(n)
+    a = rng.integers(0, 6, size=(5, n)).astype(float)
+    b = (a + rng.integers(0, 3, size=(5, n))).astype(float)
+    b[2] = 1.0
+    got = _rows_kendall(a, b)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        want = np.array([scipy.stats.kendalltau(x, y).statistic for x, y in zip(a, b, strict=True)])
+    assert np.isnan(got[2]) and np.isnan(want[2])
+    assert got[[0, 1, 3, 4]] == pytest.approx(want[[0, 1, 3, 4]], abs=1e-12)
