@@ -18,9 +18,8 @@ from __future__ import annotations
 import pandas as pd
 
 from benchmark.study.context import Study
-from benchmark.study.heldout import suite_tables, transfer_verdict
+from benchmark.study.heldout import suite_tables, transfer_verdict, write_transfer_tables
 from benchmark.study.paper12 import Finding, _count, _fmt, cite, trend
-from metrics.plots import plot_predictor_comparison
 from scenegen.errors import SuiteError
 from scenegen.suites import build_suite, load_suite
 
@@ -65,13 +64,9 @@ def barn(study: Study) -> Finding:
     """Every predictor's Spearman and leave-one-world-out score on BARN's worlds."""
     tables = barn_tables(study)
     corr, comparison, points = tables["correlations"], tables["comparison"], tables["points"]
-    keep = ["predictor", "spearman", "spearman_low", "spearman_high", "n", "n_groups"]
-    study.write_table(corr[keep], "barn_correlations")
-    study.write_table(comparison, "barn_comparison")
-    study.write_table(points, "barn_points")
+    figure = write_transfer_tables(study, tables, "barn")
     sr = tables["episodes"].assign(ok=lambda e: e["outcome"] == "success").groupby("policy")["ok"].mean()
     study.write_table(sr.rename("sr").reset_index(), "barn_sr")
-    figure = plot_predictor_comparison(comparison, study.figure("barn_comparison"))
     ss = corr.set_index("predictor").loc["ss_local"]
     best = corr.iloc[0]
     local_trend = trend(ss["spearman_low"], ss["spearman_high"], +1)

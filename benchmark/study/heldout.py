@@ -17,6 +17,7 @@ compare_predictors`: held-out deviance explained and the Spearman of held-out pr
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pandas as pd
 
@@ -27,7 +28,8 @@ from metrics.report import build_tables
 from metrics.stats import correlations
 from scenegen.suites import load_suite
 
-__all__ = ["HELDOUT_SPLIT", "HELDOUT_SUITE", "heldout", "suite_tables", "transfer_verdict"]
+__all__ = ["HELDOUT_SPLIT", "HELDOUT_SUITE", "heldout", "suite_tables", "transfer_verdict",
+           "write_transfer_tables"]
 
 HELDOUT_SUITE = "procedural-v0"
 HELDOUT_SPLIT = "test"
@@ -97,15 +99,21 @@ def transfer_verdict(ss: pd.Series, best: pd.Series, local_trend: str) -> str:
     return "partly" if stronger else "reproduces"
 
 
+def write_transfer_tables(study: Study, tables: dict[str, pd.DataFrame], prefix: str) -> Path:
+    """Writes ``PREFIX_correlations``, ``PREFIX_comparison`` and ``PREFIX_points`` and the predictor figure
+    (``PREFIX_comparison.png``, returned) of :func:`suite_tables`' tables."""
+    keep = ["predictor", "spearman", "spearman_low", "spearman_high", "n", "n_groups"]
+    study.write_table(tables["correlations"][keep], f"{prefix}_correlations")
+    study.write_table(tables["comparison"], f"{prefix}_comparison")
+    study.write_table(tables["points"], f"{prefix}_points")
+    return plot_predictor_comparison(tables["comparison"], study.figure(f"{prefix}_comparison"))
+
+
 def heldout(study: Study) -> Finding:
     """Every predictor's Spearman and leave-one-scene-out score on the held-out split."""
     tables = heldout_tables(study)
     corr, comparison, points = tables["correlations"], tables["comparison"], tables["points"]
-    keep = ["predictor", "spearman", "spearman_low", "spearman_high", "n", "n_groups"]
-    study.write_table(corr[keep], "heldout_correlations")
-    study.write_table(comparison, "heldout_comparison")
-    study.write_table(points, "heldout_points")
-    figure = plot_predictor_comparison(comparison, study.figure("heldout_comparison"))
+    figure = write_transfer_tables(study, tables, "heldout")
     by = corr.set_index("predictor")
     ss = by.loc["ss_local"]
     best = corr.iloc[0]  # sorted by |Spearman|, undefined ones (a constant column) last
