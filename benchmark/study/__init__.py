@@ -17,7 +17,8 @@ from benchmark.study.barn import barn
 from benchmark.study.context import Study, StudySettings
 from benchmark.study.findings import write_findings
 from benchmark.study.heldout import heldout
-from benchmark.study.paper12 import Finding, norms, observations, sslocal
+from benchmark.study.observations import generalization, observations
+from benchmark.study.paper12 import Finding, norms, sslocal
 from benchmark.study.sensors import sensors
 from benchmark.study.transfer import transfer
 from benchmark.study.zoo import StudyError, ZooAgent, load_zoo
@@ -30,6 +31,7 @@ EXPERIMENTS: dict[str, Callable[[Study], Finding]] = {
     "sslocal": sslocal,
     "norms": norms,
     "observations": observations,
+    "generalization": generalization,
     "sensors": sensors,
     "heldout": heldout,
     "transfer": transfer,

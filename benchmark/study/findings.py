@@ -33,6 +33,10 @@ SETUP_DIFFERENCES = (
     "SS_local: local maps are sampled every 0.25 m travelled, N_max of Eq. 13 is the 95th percentile of the visit "
     "counts (the paper leaves it open), and constant (empty) local maps are left out of the mean by default (under "
     "OpenCV's rule they score 1, a perfect match); both rules are reported.",
+    "Observations: the zoo's Dense, Minpool and IPAPRec agents are DQN only (the paper's Fig. \"comp\" has TD3 "
+    "agents of each too), trained with the same `fast` DQN recipe as the local-map agents; they enter the "
+    "observations and generalization experiments on paper12-v0, while heldout, transfer and barn run the local-map "
+    "agents only (SS_local measures the local map's transferability).",
     "Held-out split: procedural-v0's test scenes are generated, not hand-made; the paper has no held-out split.",
     "BARN: the agents drive their own robot (the paper's 0.15 m disc) through BARN's worlds, not BARN's Jackal-sized "
     "one, and each world has BARN's single episode, so each (agent, world) point is a success or a failure.",
@@ -72,9 +76,10 @@ def write_findings(study: Study, findings: Sequence[Finding], path: Path, comman
         f"`{assets.name}/numbers.json` with the table row it comes from, and `tests/benchmark/test_study.py` checks "
         "them against those tables.",
         "",
-        "Verdict rule, fixed before any number was seen: a trend *holds* when its 95 % interval (scenes resampled) "
-        "excludes 0 in the claimed direction; a claim *reproduces* when every trend it makes holds, *partly* when "
-        "some do, and *does not reproduce* when none does. *Not tested* means the zoo lacks the agents it needs.",
+        "Verdict rule, fixed before any number was seen: a trend *holds* when its 95 % interval (scenes resampled, "
+        "unless its paragraph names another interval) excludes 0 in the claimed direction; a claim *reproduces* "
+        "when every trend it makes holds, *partly* when some do, and *does not reproduce* when none does. *Not "
+        "tested* means the zoo lacks the agents it needs.",
         "",
         "## The zoo",
         "",

@@ -1,8 +1,11 @@
-"""Held-out transfer: every agent on procedural-v0's ``test`` split, and which measure predicts where it succeeds.
+"""Held-out transfer: every local-map agent on procedural-v0's ``test`` split, and which measure predicts where it
+succeeds.
 
 The paper tests on 12 hand-made scenes it also looked at while designing SS_local; procedural-v0's ``test`` split
 (50 generated scenes, never used for training or for choosing anything) asks the same question where nothing was
-tuned. Each agent runs the split's fixed episodes with logging; per (agent, scene) the study measures SS_local
+tuned. Only the local-map agents run here (SS_local measures the local map's transferability, Sec. VI; the other
+observations are compared on paper12-v0, :mod:`benchmark.study.observations`). Each runs the split's fixed
+episodes with logging; per (agent, scene) the study measures SS_local
 (against the agent's training scene, both degenerate rules), SS_global, l1, l2, the constant (empty) share of the
 local maps, the project's complexity measures and BARN's five (:func:`benchmark.analysis.complexity_for_run`).
 
@@ -22,7 +25,8 @@ from pathlib import Path
 import pandas as pd
 
 from benchmark.study.context import Study
-from benchmark.study.paper12 import Finding, _count, _fmt, cite, trend
+from benchmark.study.paper12 import LOCAL_MAP, Finding, _count, _fmt, cite, trend
+from benchmark.study.zoo import StudyError
 from metrics.plots import plot_predictor_comparison
 from metrics.report import build_tables
 from metrics.stats import correlations
@@ -47,8 +51,9 @@ def heldout_tables(study: Study, split: str = HELDOUT_SPLIT) -> dict[str, pd.Dat
 
 def suite_tables(study: Study, experiment: str, suite: str, scenes: tuple[str, ...], episodes: int, *,
                  suite_root: str | None = None, robot: str | None = None) -> dict[str, pd.DataFrame]:  # fmt: skip
-    """The report tables of every agent of the zoo on ``scenes`` of ``suite`` (first ``episodes`` each, run folders
-    under ``OUT/runs/<experiment>``), SS_local against each agent's training scene, plus ``episodes``; cached."""
+    """The report tables of every local-map agent of the zoo on ``scenes`` of ``suite`` (first ``episodes`` each,
+    run folders under ``OUT/runs/<experiment>``), SS_local against each agent's training scene, plus
+    ``episodes``; cached."""
     key = ("suite_tables", experiment, suite, scenes, episodes, suite_root, robot)
     return study.memo(key, lambda: _tables(study, experiment, suite, scenes, episodes, suite_root, robot))
 
@@ -56,7 +61,11 @@ def suite_tables(study: Study, experiment: str, suite: str, scenes: tuple[str, .
 def _tables(study: Study, experiment: str, suite: str, scenes: tuple[str, ...], n_episodes: int,
             suite_root: str | None, robot: str | None) -> dict[str, pd.DataFrame]:  # fmt: skip
     episodes, similarity, run_dirs = [], [], []
-    for agent in study.zoo:
+    agents = [a for a in study.zoo if a.observation == LOCAL_MAP]
+    if not agents:
+        raise StudyError(f"the {experiment} experiment needs a local-map agent; the zoo holds only "
+                         f"{', '.join(sorted({a.group for a in study.zoo}))}")  # fmt: skip
+    for agent in agents:
         run_dir = study.run(agent, experiment, suite, scenes, n_episodes, suite_root=suite_root, robot=robot)
         episodes.append(study.episodes(agent, run_dir))
         similarity.append(study.similarity(agent, run_dir))

@@ -1,5 +1,5 @@
-"""The paper's experiments on its own 12 scenes (paper12-v0): SR against SS_local, against the norms, and per
-observation against SS_global.
+"""The paper's experiments on its own 12 scenes (paper12-v0) with the local-map agents: SR against SS_local and
+against the norms (the other observations: :mod:`benchmark.study.observations`).
 
 Every experiment returns a :class:`Finding`: the paper's claim (quoted), what was measured, the numbers it rests on
 (each also a cell of a table under ``OUT/tables``) and a verdict. Success rates come from the zoo's committed
@@ -23,14 +23,15 @@ import numpy as np
 import pandas as pd
 
 from benchmark.study.context import Study
-from metrics.plots import plot_binned, plot_observations, plot_per_scene, plot_sr_vs_metrics, plot_sr_vs_ss_local
+from metrics.plots import plot_binned, plot_per_scene, plot_sr_vs_metrics, plot_sr_vs_ss_local
 from metrics.stats import binned, correlations, spread_trend, success_rates
 
-__all__ = ["Finding", "cite", "norms", "observations", "paper12_points", "sslocal", "trend", "verdict"]
+__all__ = ["Finding", "cite", "local_map_points", "norms", "paper12_points", "sslocal", "trend", "verdict"]
 
 PAPER_BINS = (-0.26, 0.04)
 """The paper's 9 equal SS_local intervals "ranging from 0.04 to -0.26" (Sec. VI, Fig. "simulation" (c))."""
 TRAIN_SUITE = "paper12-v0"
+LOCAL_MAP = "local_map"
 
 
 @dataclass
@@ -127,9 +128,17 @@ def _corr_row(points: pd.DataFrame, x: str, study: Study, **extra: Any) -> dict[
             "spearman_high": c["spearman_high"], "n": c["n"], "n_scenes": c["n_groups"]}  # fmt: skip
 
 
-def sslocal(study: Study) -> Finding:
-    """Fig. "simulation": SR against SS_local over every agent and scene, the 9 bins from 0.04 to -0.26, per scene."""
+def local_map_points(study: Study) -> pd.DataFrame:
+    """The rows of :func:`paper12_points` of the local-map agents: the data of Fig. "simulation" and Fig.
+    "metrics" (the other observations have their own experiments, :mod:`benchmark.study.observations`)."""
     points = paper12_points(study)
+    return points[points["observation"] == LOCAL_MAP].reset_index(drop=True)
+
+
+def sslocal(study: Study) -> Finding:
+    """Fig. "simulation": SR against SS_local over every local-map agent and scene, the 9 bins from 0.04 to -0.26,
+    per scene."""
+    points = local_map_points(study)
     corr_rows, spread_rows = [], []
     for rule in ("skip", "opencv"):
         x = f"ss_local_{rule}"
@@ -184,8 +193,8 @@ def sslocal(study: Study) -> Finding:
 
 
 def norms(study: Study) -> Finding:
-    """Fig. "metrics": SR against l1, l2, SS_global (and SS_local) on the same data."""
-    points = paper12_points(study)
+    """Fig. "metrics": SR against l1, l2, SS_global (and SS_local) on the same data as Fig. "simulation"."""
+    points = local_map_points(study)
     table = pd.DataFrame([_corr_row(points, x, study) for x in ("l1", "l2", "ss_global", "ss_local_skip")])
     study.write_table(table, "norms_correlations")
     figure = plot_sr_vs_metrics(points.assign(policy=points["agent"]), study.figure("norms"))
@@ -209,57 +218,7 @@ def norms(study: Study) -> Finding:
     return Finding(
         "norms",
         "\"There exists no clear correlation between the navigation success rate and the l1 and l2 norms ... as "
-        "SS_global and SS_local decrease, the success rate decreases with a larger deviation\" (Sec. VII-A, Fig. "
+        "SS_global and SS_local decrease, the success rate decreases with a larger deviation\" (Sec. VIII-A, Fig. "
         "\"metrics\")",
         measured, verdict([no_l1, no_l2, glob, local]), numbers, [figure.name], ["norms_correlations"],
-    )
-
-
-def observation_scenes(points: pd.DataFrame, k: int = 8) -> list[str]:
-    """The ``k`` scenes of Fig. "comp": the paper picked 8 whose SS_global "differ considerably"; here, the scenes
-    sorted by SS_global and ``k`` of them at evenly spaced ranks (both extremes included), a rule fixed in advance."""
-    per_scene = points.groupby("scene")["ss_global"].first().sort_values(kind="stable")
-    idx = np.unique(np.round(np.linspace(0, len(per_scene) - 1, min(k, len(per_scene)))).astype(int))
-    return sorted(per_scene.index[idx])
-
-
-OBSERVATION_GROUPS = ("local_map", "dense", "minpool", "ipaprec", "sparse")
-
-
-def observations(study: Study) -> Finding:
-    """Fig. "comp": SR and navigation time per observation and algorithm against SS_global in 8 scenes."""
-    points = paper12_points(study)
-    scenes = observation_scenes(points)
-    part = points[points["scene"].isin(scenes)]
-    table = (part.groupby(["kind", "observation", "scene"])
-             .agg(ss_global=("ss_global", "first"), sr_mean=("sr", "mean"), sr_std=("sr", "std"),
-                  time_mean=("mean_time_s", "mean"), agents=("agent", "nunique")).reset_index())  # fmt: skip
-    study.write_table(table, "observations")
-    rows = []
-    for (kind, obs), g in table.groupby(["kind", "observation"]):
-        c = correlations(g["ss_global"], g["sr_mean"], n_boot=study.settings.n_boot, seed=study.settings.seed)
-        rows.append({"kind": kind, "observation": obs, "agents": int(g["agents"].max()), "spearman": c["spearman"],
-                     "spearman_low": c["spearman_low"], "spearman_high": c["spearman_high"],
-                     "sr_mean": float(g["sr_mean"].mean())})  # fmt: skip
-    trends = pd.DataFrame(rows)
-    study.write_table(trends, "observations_trend")
-    figure = plot_observations(table, study.figure("observations"))
-    present = sorted(set(points["observation"]))
-    missing = [o for o in OBSERVATION_GROUPS if o not in present]
-    words = [f"{r.kind}/{r.observation} ({_count(r.agents, 'agent')}): mean SR {_fmt(r.sr_mean)}, Spearman of "
-             f"per-scene SR with SS_global {_fmt(r.spearman)} [{_fmt(r.spearman_low)}, {_fmt(r.spearman_high)}]"
-             for r in trends.itertuples()]  # fmt: skip
-    measured = (f"Scenes {', '.join(scenes)} (8 spread over SS_global). " + "; ".join(words) + ". " +
-                (f"The zoo holds no agent observing {', '.join(missing)}, so the comparison between observations "
-                 "cannot be made yet." if missing else ""))  # fmt: skip
-    numbers = {f"observations.{r.kind}.{r.observation}.sr_mean": cite(
-        trends, "observations_trend", {"kind": r.kind, "observation": r.observation}, "sr_mean")
-        for r in trends.itertuples()}
-    tested = [o for o in OBSERVATION_GROUPS[1:] if o in present]
-    return Finding(
-        "observations",
-        "\"compared to other observations, using the local map achieves significantly better navigation performance "
-        "with much higher navigation success rates in test scenes with lower SS_global\" (Sec. VI-A, Fig. \"comp\")",
-        measured, "not tested" if not tested else "see table", numbers, [figure.name],
-        ["observations", "observations_trend"],
     )

@@ -18,14 +18,13 @@ import numpy as np
 import pandas as pd
 
 from benchmark.study.context import Study
-from benchmark.study.paper12 import TRAIN_SUITE, Finding, _count, cite
+from benchmark.study.paper12 import LOCAL_MAP, TRAIN_SUITE, Finding, _count, cite
 from metrics.stats import wilson_interval
 
 __all__ = ["SENSOR_SETTINGS", "sensors"]
 
 SENSOR_SETTINGS = ((360, 360), (360, 260), (360, 160), (360, 60), (360, 30), (270, 270), (180, 180))
 """(FoV degrees, beams) of Table II, in its order."""
-LOCAL_MAP = "local_map"
 PAPER_TABLE2 = {(360, 360): ("99.8 ± 0.4", "100.0 ± 0.0"), (360, 260): ("100.0 ± 0.0", "100.0 ± 0.0"),
                 (360, 160): ("99.6 ± 0.8", "100.0 ± 0.0"), (360, 60): ("97.0 ± 2.7", "100.0 ± 0.0"),
                 (360, 30): ("95.4 ± 1.9", "99.4 ± 1.2"), (270, 270): ("99.8 ± 0.4", "100.0 ± 0.0"),
@@ -79,7 +78,7 @@ def sensors(study: Study) -> Finding:
         "sensors",
         "\"The local map-based DRL navigation algorithm maintains a high success rate in almost all presented LiDAR "
         "setups. Only when the number of measurements is significantly small (# of Meas.=30), the navigation "
-        "success rate of the DQN-based algorithm decreases slightly\" (Sec. VI-C, Table II)",
+        "success rate of the DQN-based algorithm decreases slightly\" (Sec. VII-C, Table II)",
         measured, result if agents else "not tested", numbers, [], ["sensors", "sensors_per_agent"],
         _markdown(table),
     )

@@ -1,5 +1,5 @@
-"""The shipped agents ``data/agents/dqn-local-map-a``, ``td3-local-map-a`` and the zoo's ``dqn-local-map-a-s1`` and
-``td3-local-map-a-s1``: their files agree with each other, and their weights reproduce their shipped per-episode
+"""Every shipped agent of ``data/agents`` (the zoo: local-map DQN and TD3 agents, the DQN agents of the paper's
+comparison observations): their files agree with each other, and their weights reproduce their shipped per-episode
 results when the runner plays them again."""
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from benchmark.results import summarize
 from benchmark.runner import RunConfig, run
 
 AGENTS = Path(__file__).resolve().parents[2] / "data" / "agents"
-SHIPPED = ("dqn-local-map-a", "dqn-local-map-a-s1", "td3-local-map-a", "td3-local-map-a-s1", "td3-local-map-a-s2")
+SHIPPED = tuple(sorted(p.name for p in AGENTS.iterdir() if (p / "model.pt").exists()))
 
 
 @pytest.mark.parametrize("name", SHIPPED)
