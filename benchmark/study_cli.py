@@ -13,13 +13,14 @@ import sys
 
 __all__ = ["register"]
 
-NAMES = ("all", "sslocal", "norms", "observations", "sensors", "heldout", "transfer", "barn")
+NAMES = ("all", "sslocal", "norms", "observations", "generalization", "sensors", "heldout", "transfer", "barn")
 _SIZES = {
-    "ss_episodes": "logged episodes per paper12-v0 scene for SS_local (full 100, quick 8)",
+    "ss_episodes": "logged episodes per paper12-v0 scene for SS_local (full 100, quick 4)",
     "heldout_scenes": "first K procedural-v0 test scenes (full: all 50, quick 12)",
-    "heldout_episodes": "episodes per held-out scene (full 20, quick 4)",
+    "heldout_episodes": "episodes per held-out scene (full 20, quick 2)",
     "sensor_episodes": "episodes of scene a per LiDAR setting (full 100, quick 10)",
     "barn_worlds": "K BARN worlds of barn-v0, evenly spaced, 1 episode each (full: all 300, quick 10)",
+    "agents_per_group": "first K agents (by name) of each algorithm/observation group (full: all, quick 2)",
     "n_boot": "bootstrap resamples (full 2000, quick 500)",
 }
 

@@ -103,9 +103,9 @@ class SuiteSpec:
         splits: Named seed ranges [start, stop) (procgen-style), empty when the suite has no splits.
         robot_radius: Robot radius the episodes' clearance is computed for, m.
         protocol: How its episodes are run and judged (written to ``suite.json`` when not DESIGN.md's default).
-        builder: For suites imported from data that is not ours (BARN, real maps): ``builder(out, source)``
-            writes the suite into ``out`` from ``source`` (None: the builder's default source) and returns ``out``;
-            such a suite declares no scenes of its own.
+        builder: For suites imported from data that is not ours (BARN, real maps): ``builder(out, source,
+            progress=)`` writes the suite into ``out`` from ``source`` (None: the builder's default source) and
+            returns ``out``; such a suite declares no scenes of its own.
     """
 
     name: str
@@ -115,7 +115,7 @@ class SuiteSpec:
     splits: Mapping[str, Any] = field(default_factory=dict)
     robot_radius: float = ROBOT_RADIUS
     protocol: Protocol = DEFAULT_PROTOCOL
-    builder: Callable[[Path, str | None], Path] | None = field(default=None, compare=False)
+    builder: Callable[..., Path] | None = field(default=None, compare=False)
 
     def spec_dict(self) -> dict[str, Any]:
         """JSON form of the declaration."""
@@ -438,7 +438,7 @@ def build_suite(
     if spec.builder is not None:
         if only is not None:
             raise SuiteError(f"suite {spec.name} is imported as a whole; build it without --only")
-        return spec.builder(out, None if source is None else str(source))
+        return spec.builder(out, None if source is None else str(source), progress=progress)
     if source is not None:
         raise SuiteError(f"suite {spec.name} is built from its seeds; --from is for imported suites (barn-v0, ...)")
     wanted = None if only is None else set(only)

@@ -21,7 +21,7 @@ from benchmark.study.observations import generalization, observations
 from benchmark.study.paper12 import Finding, norms, sslocal
 from benchmark.study.sensors import sensors
 from benchmark.study.transfer import transfer
-from benchmark.study.zoo import StudyError, ZooAgent, load_zoo
+from benchmark.study.zoo import StudyError, ZooAgent, first_per_group, load_zoo
 
 __all__ = [
     "EXPERIMENTS", "Finding", "Study", "StudyError", "StudySettings", "ZooAgent", "load_zoo", "run_study",
@@ -71,7 +71,7 @@ def run_study(names: Sequence[str], settings: StudySettings, out: str | Path, zo
         command: The command line quoted at the top of the document.
         progress: Show progress bars.
     """
-    study = Study(settings, load_zoo(zoo), Path(out), progress)
+    study = Study(settings, first_per_group(load_zoo(zoo), settings.agents_per_group), Path(out), progress)
     results = [EXPERIMENTS[name](study) for name in experiment_names(names)]
     path = Path(findings) if findings is not None else study.path("findings.md")
     path.parent.mkdir(parents=True, exist_ok=True)

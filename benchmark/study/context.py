@@ -38,6 +38,8 @@ class StudySettings:
         heldout_episodes: Episodes per held-out scene (of the suite's fixed 20).
         sensor_episodes: Episodes of scene ``a`` per LiDAR setting (Table II).
         barn_worlds: BARN worlds of ``barn-v0`` (K evenly spaced over its 300; None: all), one episode each.
+        agents_per_group: Agents of each algorithm/observation group the study takes, the first K by name (None:
+            the whole zoo); keeps ``quick`` in minutes however large the zoo grows.
         n_boot: Bootstrap resamples of every interval.
         seed: Seed of every bootstrap.
         workers: Runner and matcher processes.
@@ -49,6 +51,7 @@ class StudySettings:
     heldout_episodes: int = 20
     sensor_episodes: int = 100
     barn_worlds: int | None = None
+    agents_per_group: int | None = None
     n_boot: int = 2000
     seed: int = 0
     workers: int = 2
@@ -61,18 +64,20 @@ class StudySettings:
 
     @classmethod
     def quick(cls, workers: int = 2) -> StudySettings:
-        """The same pipeline on a slice (~10 minutes on 2 cores for a zoo of five agents)."""
-        return cls(ss_episodes=8, heldout_scenes=12, heldout_episodes=4, sensor_episodes=10, barn_worlds=10, n_boot=500,
-                   workers=workers, label="quick")  # fmt: skip
+        """The same pipeline on a slice: 2 agents per group, fewer episodes and scenes (minutes on 2 cores; the README
+        quotes the measured time)."""
+        return cls(ss_episodes=4, heldout_scenes=12, heldout_episodes=2, sensor_episodes=10, barn_worlds=10,
+                   agents_per_group=2, n_boot=500, workers=workers, label="quick")  # fmt: skip
 
     def describe(self) -> str:
         """One line of the sizes, for every paragraph and the findings' header."""
         held = "all 50" if self.heldout_scenes is None else f"the first {self.heldout_scenes}"
         barn = "all 300" if self.barn_worlds is None else f"{self.barn_worlds} evenly spaced"
-        return (f"{self.label} settings: SS_local from {self.ss_episodes} logged episodes per paper12-v0 scene (SR "
-                f"from each agent's 100), {held} procedural-v0 test scenes x {self.heldout_episodes} episodes, "
-                f"{self.sensor_episodes} episodes per LiDAR setting, {barn} BARN worlds x 1 episode, {self.n_boot} "
-                f"scene-bootstrap resamples")
+        agents = "" if self.agents_per_group is None else f"the first {self.agents_per_group} agents of each group, "
+        return (f"{self.label} settings: {agents}SS_local from {self.ss_episodes} logged episodes per paper12-v0 "
+                f"scene (SR from each agent's 100), {held} procedural-v0 test scenes x {self.heldout_episodes} "
+                f"episodes, {self.sensor_episodes} episodes per LiDAR setting, {barn} BARN worlds x 1 episode, "
+                f"{self.n_boot} scene-bootstrap resamples")
 
 
 @dataclass

@@ -15,7 +15,7 @@ import pandas as pd
 
 from benchmark.errors import BenchmarkError
 
-__all__ = ["StudyError", "ZooAgent", "load_zoo"]
+__all__ = ["StudyError", "ZooAgent", "first_per_group", "load_zoo"]
 
 DEFAULT_ZOO = Path("data/agents")
 
@@ -99,3 +99,23 @@ def load_zoo(root: str | Path = DEFAULT_ZOO) -> list[ZooAgent]:
     if not agents:
         raise StudyError(f"no agent folder (config.json + model.pt) under {str(base)!r}")
     return agents
+
+
+def first_per_group(agents: list[ZooAgent], k: int | None) -> list[ZooAgent]:
+    """The first ``k`` agents (by name) of each algorithm/observation group, in name order; all when ``k`` is None.
+
+    Raises:
+        StudyError: ``k`` below 1.
+    """
+    if k is None:
+        return list(agents)
+    if k < 1:
+        raise StudyError(f"agents_per_group={k}: give 1 or more (or None for the whole zoo)")
+    taken: dict[str, int] = {}
+    picked = []
+    for agent in sorted(agents, key=lambda a: a.name):
+        if taken.get(agent.group, 0) < k:
+            taken[agent.group] = taken.get(agent.group, 0) + 1
+            picked.append(agent)
+    return picked
+

@@ -32,7 +32,7 @@ REAL_MAPS = ("tb3_world", "tb3_sandbox", "depot")
 """The maps of ``real-maps-v0``: TurtleBot3's world, nav2's sandbox and depot (``data/maps/README.md``)."""
 
 
-def build_barn_suite(out: Path, source: str | None = None, repeats: int = 1) -> Path:
+def build_barn_suite(out: Path, source: str | None = None, repeats: int = 1, progress: bool = True) -> Path:
     """Imports BARN's 300 worlds from ``source`` (folder or ``.tar.xz``) as suite ``barn-v0`` in ``out``; with
     ``repeats`` N, each world holds BARN's episode and N - 1 repeats from jittered starts (the challenge ran
     several trials per world)."""
@@ -53,11 +53,11 @@ def build_barn_suite(out: Path, source: str | None = None, repeats: int = 1) -> 
         splits={i: w.split for i, w in zip(ids, worlds, strict=True)},
         extras={i: {"barn.json": barn_info(w)} for i, w in zip(ids, worlds, strict=True)},
         repeats=repeats,
-        progress=True,
+        progress=progress,
     )
 
 
-def build_real_maps_suite(out: Path, source: str | None = None) -> Path:
+def build_real_maps_suite(out: Path, source: str | None = None, progress: bool = True) -> Path:
     """Imports the maps of :data:`REAL_MAPS` from ``source`` (default ``data/maps``) as suite ``real-maps-v0``:
     20 seeded episodes per map in its free space, each map at its own resolution."""
     folder = Path(source) if source is not None else DATA_DIR / "maps"
@@ -73,5 +73,5 @@ def build_real_maps_suite(out: Path, source: str | None = None) -> Path:
             "Three real map_server maps (TurtleBot3 world, nav2 sandbox and depot; Apache-2.0) as scenes of boxes,"
             " exact on their grids, unknown cells as obstacles; 20 seeded episodes each in their free space."
         ),
-        progress=True,
+        progress=progress,
     )

@@ -19,6 +19,7 @@ from benchmark.study import EXPERIMENTS, StudyError, StudySettings, load_zoo, ru
 from benchmark.study.barn import barn_worlds
 from benchmark.study.observations import observation_gap
 from benchmark.study.paper12 import trend, verdict
+from benchmark.study.zoo import first_per_group
 from metrics.stats import wilson_interval
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -106,6 +107,19 @@ def test_a_barn_slice_spans_the_numbering_and_the_full_study_takes_every_world()
     assert len(set(picked)) == 20 and picked[0] == "world_000" and picked[-1] == "world_299"
     gaps = np.diff([int(w[-3:]) for w in picked])
     assert gaps.min() >= 15 and gaps.max() <= 16
+
+
+def test_the_quick_study_takes_the_first_agents_of_each_group_by_name():
+    zoo = load_zoo(ROOT / "data" / "agents")
+    assert first_per_group(zoo, None) == zoo
+    picked = first_per_group(zoo, 2)
+    groups = sorted({a.group for a in zoo})
+    expected = [n for g in groups for n in sorted(a.name for a in zoo if a.group == g)[:2]]
+    assert sorted(a.name for a in picked) == sorted(expected)
+    assert {a.group for a in first_per_group(zoo, 1)} == set(groups) and len(first_per_group(zoo, 1)) == len(groups)
+    assert StudySettings.quick().agents_per_group == 2 and StudySettings.full().agents_per_group is None
+    with pytest.raises(StudyError, match="agents_per_group=0"):
+        first_per_group(zoo, 0)
 
 
 def test_an_empty_zoo_and_an_unknown_experiment_are_clear_errors(tmp_path):
