@@ -39,6 +39,8 @@ SMALL: list[tuple[str, str, str]] = [
     (r"(--policy dqn:data/agents/dqn-local-map-a --out runs/heldout)", r"\1 --episodes 2", "2 of 20 episodes"),
     (r"(train \w+ .*?)--steps 200000", r"\1--steps 300 --checkpoint-every 150", "300 steps, not 200,000"),
     (r"(train \w+ --preset fast --out runs/fast-\w+)", r"\1 --steps 300", "300 steps, not 600,000"),
+    (r"(train dqn --preset fast --observation dense .*)--steps 400000", r"\1--steps 300 --checkpoint-every 150",
+     "300 steps, not 400,000"),
     (r"(train td3 --preset fast) --checkpoint-every 25000", r"\1 --steps 300 --checkpoint-every 150", "300 steps"),
     (r"(train select runs/my-dqn --workers 2)", r"\1 --episodes 2", "2 validation episodes, not 300"),
     (r"--episodes 300 --seed 2000 --from-step 200000", "--episodes 2 --seed 2000 --from-step 0", "2 episodes"),
