@@ -63,11 +63,14 @@ class DemoSettings:
 
 
 def find_agent() -> Path:
-    """The shipped agent folder under ``data/agents`` (the first, by name)."""
+    """The shipped local-map agent folder under ``data/agents`` (the first by name: ``dqn-local-map-a``); the zoo's
+    agents of other observations are the study's comparisons, not the demo's agent."""
     agents = sorted(p for p in (DATA_DIR / "agents").glob("*") if (p / "config.json").exists())
-    if not agents:
-        raise ScenegenError(f"no shipped agent under {DATA_DIR / 'agents'}; train one with `scenebench train dqn`")
-    return agents[0]
+    local = [p for p in agents if json.loads((p / "config.json").read_text())["config"]["observation"] == "local_map"]
+    if not local:
+        raise ScenegenError(f"no shipped local-map agent under {DATA_DIR / 'agents'}; train one with "
+                            "`scenebench train dqn`")  # fmt: skip
+    return local[0]
 
 
 def _agent_policy(agent: Path) -> str:
