@@ -33,7 +33,7 @@ from metrics.similarity import CoarseSearch
 from scenegen.errors import ScenegenError
 from scenegen.suites import DATA_DIR, build_suite, load_suite
 
-__all__ = ["DemoSettings", "find_agent", "run_demo"]
+__all__ = ["DemoSettings", "agent_policy", "find_agent", "run_demo"]
 
 SUITE = "paper12-v0"
 TRAIN_SCENE = "a"
@@ -73,8 +73,11 @@ def find_agent() -> Path:
     return local[0]
 
 
-def _agent_policy(agent: Path) -> str:
-    kind = json.loads((agent / "config.json").read_text()).get("algorithm", "dqn")
+def agent_policy(agent: Path) -> str:
+    """The policy spec (``dqn:DIR`` or ``td3:DIR``) of an agent folder, from its ``config.json``'s ``kind``."""
+    kind = json.loads((agent / "config.json").read_text())["config"]["kind"]
+    if kind not in ("dqn", "td3"):
+        raise ScenegenError(f"{agent / 'config.json'} names kind {kind!r}; the demo runs dqn or td3 agents")
     return f"{kind}:{agent}"
 
 
@@ -83,7 +86,7 @@ def _submission(agent: Path, folder: Path) -> Path:
     if folder.exists():
         shutil.rmtree(folder)
     shutil.copytree(agent, folder / "agent", ignore=shutil.ignore_patterns("checkpoints", "*.csv", "runs"))
-    kind = _agent_policy(agent).split(":", 1)[0]
+    kind = agent_policy(agent).split(":", 1)[0]
     (folder / "demo_agent.py").write_text(
         '"""The shipped scenebench agent as a leaderboard submission."""\n\n'
         "from pathlib import Path\n\n"
@@ -129,7 +132,7 @@ def run_demo(out: Path, settings: DemoSettings | None = None, db: Path | None = 
     except ScenegenError:
         suite = load_suite(build_suite(SUITE, out / "suites"))
     agent = find_agent()
-    policies = {"agent": _agent_policy(agent), "apf": "apf", "dwa": "dwa"}
+    policies = {"agent": agent_policy(agent), "apf": "apf", "dwa": "dwa"}
     runs: dict[str, Path] = {}
     for label, policy in policies.items():
         print(f"[demo] running {label} ({policy}) on {suite.name}: 12 scenes x {settings.episodes} episodes")

@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 from scenebench_cli import main
+from scenebench_demo import agent_policy, find_agent
 
 
 @pytest.fixture(scope="module")
@@ -73,3 +74,11 @@ def test_the_agent_is_recorded_in_the_leaderboard(demo: Path) -> None:
     with sqlite3.connect(demo / "leaderboard.sqlite") as db:
         rows = db.execute("SELECT name, status FROM submissions").fetchall()
     assert any(name.startswith("scenebench-demo-") and status == "done" for name, status in rows), rows
+
+
+def test_the_demo_runs_each_agent_with_its_own_algorithm() -> None:
+    # the kind comes from the folder's config.json: a TD3 folder run as DQN would fail to load its weights
+    root = Path(__file__).resolve().parents[1] / "data" / "agents"
+    assert agent_policy(root / "td3-local-map-a") == f"td3:{root / 'td3-local-map-a'}"
+    assert agent_policy(root / "dqn-local-map-a") == f"dqn:{root / 'dqn-local-map-a'}"
+    assert find_agent().name == "dqn-local-map-a"
