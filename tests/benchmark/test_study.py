@@ -19,6 +19,7 @@ from benchmark.study import EXPERIMENTS, StudyError, StudySettings, load_zoo, ru
 from benchmark.study.barn import barn_worlds
 from benchmark.study.observations import observation_gap
 from benchmark.study.paper12 import trend, verdict
+from benchmark.study.transfer import split_half_ceiling
 from benchmark.study.zoo import first_per_group
 from metrics.stats import wilson_interval
 
@@ -60,6 +61,33 @@ def test_a_trend_holds_only_when_its_interval_excludes_zero_in_the_claimed_direc
     assert verdict(["holds", "holds"]) == "reproduces"
     assert verdict(["holds", "is absent"]) == "partly"
     assert verdict(["is reversed", "is absent"]) == "does not reproduce"
+
+
+def _binomial_episodes(p: np.ndarray, episodes: int, rng: np.random.Generator) -> pd.DataFrame:
+    wins = rng.random((len(p), episodes)) < p[:, None]
+    return pd.DataFrame([{"scene": f"s{i:02d}", "episode": e, "outcome": "success" if wins[i, e] else "collision"}
+                         for i in range(len(p)) for e in range(episodes)])  # fmt: skip
+
+
+def test_the_split_half_ceiling_is_what_the_true_success_rate_reaches_against_the_count():
+    # scenes that always or never succeed: every half agrees with the other, nothing is noise
+    sure = pd.DataFrame([{"scene": f"s{i}", "episode": e, "outcome": "success" if i % 2 else "timeout"}
+                         for i in range(6) for e in range(4)])  # fmt: skip
+    assert split_half_ceiling(sure) == {"split_half": 1.0, "reliability": 1.0, "ceiling": 1.0}
+    assert math.isnan(split_half_ceiling(sure[sure["episode"] == 0])["ceiling"])  # one episode cannot be halved
+    # Monte Carlo: 50 scenes of known SR, counted from 8 or 40 episodes; the ceiling estimated from the counts alone
+    # is, on average, the Spearman of the true SR with the counted one (to sampling error)
+    rng = np.random.default_rng(7)
+    p = np.linspace(0.05, 0.95, 50)
+    for episodes in (8, 40):
+        truth, estimate = [], []
+        for _ in range(20):
+            frame = _binomial_episodes(p, episodes, rng)
+            sr = frame.assign(s=frame["outcome"] == "success").groupby("scene")["s"].mean()
+            truth.append(scipy.stats.spearmanr(p, sr.to_numpy()).statistic)
+            estimate.append(split_half_ceiling(frame, n_splits=20, seed=1)["ceiling"])
+        assert np.mean(estimate) == pytest.approx(np.mean(truth), abs=0.04)
+    assert np.mean(truth) > 0.9  # 40 episodes a scene: a near-perfect predictor is visible as one
 
 
 def test_the_observation_gap_is_welchs_interval_over_agents_and_needs_two_agents_a_group():
@@ -175,6 +203,13 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     assert json.loads((barn_runs / "manifest.json").read_text())["config"]["robot"] == "paper"
     barn_sr = pd.read_csv(tables / "barn_sr.csv")
     assert barn_sr["sr"].tolist() == pytest.approx([(barn_episodes["outcome"] == "success").mean()])
+    # the transfer goal is per scene: the agents' mean prediction against their mean SR, recounted with scipy
+    test_points = pd.read_csv(tables / "transfer_test_points.csv")
+    per_scene = test_points.groupby("scene")[["predicted_sr", "sr"]].mean()
+    transfer_score = pd.read_csv(tables / "transfer_score.csv").iloc[0]
+    assert transfer_score["n_scenes"] == len(per_scene) == 3
+    assert transfer_score["test_scene_spearman"] == pytest.approx(
+        scipy.stats.spearmanr(per_scene["predicted_sr"], per_scene["sr"]).statistic, nan_ok=True)
     # a second call reuses every run and cache and writes the same numbers
     again = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
                       findings=tmp_path / "doc2" / "findings.md", progress=False)  # fmt: skip
