@@ -208,8 +208,13 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     per_scene = test_points.groupby("scene")[["predicted_sr", "sr"]].mean()
     transfer_score = pd.read_csv(tables / "transfer_score.csv").iloc[0]
     assert transfer_score["n_scenes"] == len(per_scene) == 3
-    assert transfer_score["test_scene_spearman"] == pytest.approx(
-        scipy.stats.spearmanr(per_scene["predicted_sr"], per_scene["sr"]).statistic, nan_ok=True)
+    scored = pd.read_csv(tables / "transfer_test_scenes.csv").set_index("scene")
+    pd.testing.assert_frame_equal(scored[per_scene.columns], per_scene)
+    if per_scene["sr"].nunique() > 1:  # one episode a scene may succeed everywhere: no rank correlation then
+        assert transfer_score["test_scene_spearman"] == pytest.approx(
+            scipy.stats.spearmanr(per_scene["predicted_sr"], per_scene["sr"]).statistic)
+    else:
+        assert math.isnan(transfer_score["test_scene_spearman"])
     # a second call reuses every run and cache and writes the same numbers
     again = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
                       findings=tmp_path / "doc2" / "findings.md", progress=False)  # fmt: skip
