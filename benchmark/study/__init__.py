@@ -15,6 +15,7 @@ from pathlib import Path
 
 from benchmark.study.barn import barn
 from benchmark.study.context import Study, StudySettings
+from benchmark.study.curricula import curricula
 from benchmark.study.findings import write_findings
 from benchmark.study.heldout import heldout
 from benchmark.study.observations import generalization, observations
@@ -36,6 +37,7 @@ EXPERIMENTS: dict[str, Callable[[Study], Finding]] = {
     "heldout": heldout,
     "transfer": transfer,
     "barn": barn,
+    "curricula": curricula,
 }
 """Experiments by name, in the order ``all`` runs them."""
 
@@ -59,7 +61,7 @@ def experiment_names(names: Sequence[str]) -> list[str]:
 
 def run_study(names: Sequence[str], settings: StudySettings, out: str | Path, zoo: str | Path = "data/agents",
               findings: str | Path | None = None, command: str = "scenebench study",
-              progress: bool = True) -> Path:  # fmt: skip
+              progress: bool = True, curricula: str | Path | None = None) -> Path:  # fmt: skip
     """Runs the experiments ``names`` and writes the findings document; returns its path.
 
     Args:
@@ -70,8 +72,10 @@ def run_study(names: Sequence[str], settings: StudySettings, out: str | Path, zo
         findings: Markdown file to write (default ``OUT/findings.md``).
         command: The command line quoted at the top of the document.
         progress: Show progress bars.
+        curricula: Folder of the curricula experiment's arms (default ``data/curricula``).
     """
-    study = Study(settings, first_per_group(load_zoo(zoo), settings.agents_per_group), Path(out), progress)
+    study = Study(settings, first_per_group(load_zoo(zoo), settings.agents_per_group), Path(out), progress,
+                  Path(curricula) if curricula is not None else None)
     results = [EXPERIMENTS[name](study) for name in experiment_names(names)]
     path = Path(findings) if findings is not None else study.path("findings.md")
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -89,12 +89,15 @@ class Study:
         zoo: The agents.
         out: Output folder (``runs/``, ``tables/``, ``figures/``).
         progress: Show progress bars.
+        curricula: Folder of the curricula experiment's arm files and agents (None: ``data/curricula``).
     """
 
     settings: StudySettings
     zoo: list[ZooAgent]
     out: Path
     progress: bool = True
+    curricula: Path | None = None
+    """Folder of the curricula experiment's arms (None: the shipped ``data/curricula``)."""
     _memo: dict[Any, Any] = field(default_factory=dict, repr=False)
 
     def memo(self, key: Any, compute: Callable[[], Any]) -> Any:
