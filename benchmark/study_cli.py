@@ -31,7 +31,7 @@ def _cmd_study(args: argparse.Namespace) -> int:
     from benchmark.study import StudySettings, run_study
 
     if args.build_curricula:
-        from benchmark.study.curricula import CURRICULA_DIR, build_arm_curricula
+        from benchmark.study.curricula_arms import CURRICULA_DIR, build_arm_curricula
 
         for path in build_arm_curricula(Path(args.curricula) if args.curricula else CURRICULA_DIR,
                                         progress=not args.no_progress):  # fmt: skip

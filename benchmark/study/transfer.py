@@ -113,7 +113,7 @@ def transfer(study: Study) -> Finding:
     scenes = points.groupby("scene", sort=True)[["predicted_sr", "sr"]].mean()
     sc = correlations(scenes["predicted_sr"], scenes["sr"], n_boot=n_boot, seed=seed)
     study.write_table(scenes.reset_index(), "transfer_test_scenes")
-    ceiling = split_half_ceiling(test["episodes"], seed=seed)
+    ceiling = split_half_ceiling(test["episodes"][test["episodes"]["scene"].isin(scenes.index)], seed=seed)
     score = pd.DataFrame([{
         "predictor": best["predictor"], "dev_cv_deviance_explained": best["cv_deviance_explained"],
         "test_scene_spearman": sc["spearman"], "test_scene_spearman_low": sc["spearman_low"],
@@ -126,9 +126,9 @@ def transfer(study: Study) -> Finding:
     row = score.iloc[0]
     reached = math.isfinite(row["test_scene_spearman"]) and row["test_scene_spearman"] >= GOAL
     if not math.isfinite(row["ceiling"]):
-        room = "too few scenes or episodes to say"
+        room = "the halves do not agree at all (or are too few to compare), so the count is too noisy to say"
     elif row["ceiling"] < GOAL:
-        room = "the goal lies above that ceiling: more episodes per scene must come first"
+        room = "the goal lies above that ceiling: more episodes or agents per scene must come first"
     else:
         room = "the goal lies within it"
     measured = (

@@ -171,8 +171,8 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     (zoo / AGENT.name).symlink_to(AGENT)
     settings = StudySettings(ss_episodes=1, heldout_scenes=3, heldout_episodes=1, sensor_episodes=3, barn_worlds=3,
                              n_boot=50, workers=1, label="test")  # fmt: skip
-    path = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
-                     findings=tmp_path / "doc" / "findings.md", progress=False)  # fmt: skip
+    path = run_study(["all"], settings, tmp_path / "out", zoo=zoo, findings=tmp_path / "doc" / "findings.md",
+                     progress=False, curricula=tmp_path / "no-arms")  # fmt: skip
     assert check_numbers(path) >= 10
     text = path.read_text()
     for name in EXPERIMENTS:
@@ -216,8 +216,8 @@ def test_a_slice_of_the_study_on_a_one_agent_zoo_traces_every_number_to_an_indep
     else:
         assert math.isnan(transfer_score["test_scene_spearman"])
     # a second call reuses every run and cache and writes the same numbers
-    again = run_study(["all"], settings, tmp_path / "out", zoo=zoo,
-                      findings=tmp_path / "doc2" / "findings.md", progress=False)  # fmt: skip
+    again = run_study(["all"], settings, tmp_path / "out", zoo=zoo, findings=tmp_path / "doc2" / "findings.md",
+                      progress=False, curricula=tmp_path / "no-arms")  # fmt: skip
     assert json.loads((again.parent / "findings" / "numbers.json").read_text()) == json.loads(
         (path.parent / "findings" / "numbers.json").read_text())
 

@@ -13,7 +13,8 @@ import pytest
 import scipy.stats
 
 from benchmark.study import StudySettings, run_study
-from benchmark.study.curricula import arm_agents, build_arm_curricula
+from benchmark.study.curricula import arm_bootstrap, curricula_verdict
+from benchmark.study.curricula_arms import arm_agents, build_arm_curricula, trained_scenes
 from benchmark.study.zoo import StudyError, load_zoo
 from metrics.similarity import ss_global
 from scenegen.curriculum import SimilarityCache, blocked_share, resolve_pool, resolve_scene
@@ -58,13 +59,54 @@ def test_the_arm_files_follow_ss_global_blocked_share_the_seeded_draw_and_the_gr
     assert row["ss_global"] == pytest.approx(_ss(pool[1], tests[0]), abs=1e-9)
 
 
+def _arm_agent(root: Path, arm: str, seed: int, stages_reached: int = 0) -> Path:
+    """A copy of a shipped TD3 agent dressed as an arm agent: its config names the arm's curriculum and seed, and a
+    curriculum.csv records the stages reached."""
+    folder = root / "agents" / f"{arm}-s{seed}"
+    folder.mkdir(parents=True)
+    source = AGENTS / "td3-local-map-a-s2"
+    for name in ("model.pt", "model_last.pt", "visits.npy", "curve.csv"):
+        (folder / name).symlink_to(source / name)
+    config = json.loads((source / "config.json").read_text())
+    config["config"].update(seed=seed, curriculum=f"data/curricula/{arm}.json")
+    (folder / "config.json").write_text(json.dumps(config))
+    rows = ["episode,stage,suite,scene,success,advanced,slot"]
+    rows += [f"{k},{min(k, stages_reached)},procedural-v0,x,1,{int(k <= stages_reached and k > 0)},0" for k in range(3)]
+    (folder / "curriculum.csv").write_text("\n".join(rows) + "\n")
+    return folder
+
+
 def _random_arm(root: Path, scenes: list[str], seeds: int = 1) -> None:
     stage = {"stage": 0, "scenes": [{"id": s, "suite": "procedural-v0"} for s in scenes]}
     root.mkdir()
     (root / "random.json").write_text(json.dumps({"format": "scenebench-curriculum", "version": 1, "stages": [stage]}))
-    (root / "agents").mkdir()
     for seed in range(seeds):
-        (root / "agents" / f"random-s{seed}").symlink_to(AGENTS / "td3-local-map-a-s2")
+        _arm_agent(root, "random", seed)
+
+
+def test_the_bootstrap_resamples_seeds_and_scenes_and_pairs_arms_by_scene():
+    scenes = np.linspace(0.2, 0.9, 40)
+    # seeds that agree: the paired gain of an arm 0.1 above single on every cell is 0.1 in every draw
+    single = np.tile(scenes, (3, 1))
+    boots = arm_bootstrap({"single": single, "random": single + 0.1}, 400, 0)
+    assert np.allclose(boots["random"] - boots["single"], 0.1)
+    assert boots["single"].std() > 0  # the scenes differ, so resampling them moves the mean
+    # seeds that disagree (one never succeeds, one always): every scene's mean is 0.5, yet the arm is uncertain;
+    # with 2 seeds a draw's mean is 0, 0.5 or 1 (1/4, 1/2, 1/4), so the 95 % interval is [0, 1]
+    split = np.vstack([np.zeros(40), np.ones(40)])
+    draws = arm_bootstrap({"cover": split}, 2000, 1)["cover"]
+    assert set(np.round(draws, 6)) == {0.0, 0.5, 1.0}
+    assert (np.quantile(draws, 0.025), np.quantile(draws, 0.975)) == (0.0, 1.0)
+
+
+def test_the_verdict_names_the_best_arm_only_when_it_beats_single_and_every_other_arm():
+    table = pd.DataFrame({"arm": ["single", "similarity", "cover"], "gain": [math.nan, 0.05, 0.12],
+                          "gain_low": [math.nan, 0.01, 0.04]})  # fmt: skip
+    beats = pd.DataFrame({"arm": ["similarity", "cover"], "other": ["cover", "similarity"], "low": [-0.2, 0.02]})
+    assert curricula_verdict(table, beats) == "cover transfers best"
+    ties = beats.assign(low=[-0.2, -0.01])  # cover is not shown above similarity
+    assert curricula_verdict(table, ties) == "similarity, cover better than single"
+    assert curricula_verdict(table.assign(gain_low=[math.nan, -0.1, -0.01]), ties) == "no arm shown better than single"
 
 
 def test_a_slice_of_the_curricula_experiment_recounts_from_its_runs(tmp_path):
@@ -90,14 +132,17 @@ def test_a_slice_of_the_curricula_experiment_recounts_from_its_runs(tmp_path):
                      progress=False, curricula=root)  # fmt: skip
     text = path.read_text()
     assert "### curricula" in text and "not tested" in text  # one seed each: no verdict
-    assert "--curriculum data/curricula/cover.json --seed 2" in text  # the command that trains what is missing
+    assert "over 2 scenes" in text  # the test split's scenes, not paper12's 12
+    # what is missing, and how to train it
+    assert "random-s1, random-s2" in text and "cover-s2" in text and "random-s0," not in text
+    assert "--curriculum data/curricula/ARM.json --seed SEED --steps 300000" in text
     tables = tmp_path / "doc" / "findings" / "tables"
     table = pd.read_csv(tables / "curricula.csv").set_index(["arm", "suite"])
     sr = {}
     for arm, agent in (("single", "td3-local-map-a-s1"), ("random", "random-s0")):
         run = out / "runs" / "curricula-procedural-v0" / f"{agent}-last"
         manifest = json.loads((run / "manifest.json").read_text())
-        assert manifest["config"]["policy_kwargs"] == {"checkpoint": "model_last.pt"}  # final weights
+        assert manifest["identity"]["policy_kwargs"] == {"checkpoint": "model_last.pt"}  # final weights
         episodes = pd.read_csv(run / "episodes.csv")
         sr[arm] = episodes.assign(s=episodes["outcome"] == "success").groupby("scene")["s"].mean()
         assert table.loc[(arm, "procedural-v0"), "sr"] == pytest.approx(sr[arm].mean())
@@ -108,9 +153,24 @@ def test_a_slice_of_the_curricula_experiment_recounts_from_its_runs(tmp_path):
     assert ss.loc[("single", tests[0]), "ss_global"] == 0.30  # a only
     assert ss.loc[("random", tests[0]), "ss_global"] == 0.70  # the best of the arm's two scenes
     assert ss.loc[("random", tests[1]), "ss_global"] == 0.20
-    corr = pd.read_csv(tables / "curricula_ss_global_corr.csv").iloc[0]
+    corr = pd.read_csv(tables / "curricula_ss_global_corr.csv").set_index("arm")
+    assert corr.loc["all", "n"] == 4
     if ss["sr"].nunique() > 1:
-        assert corr["spearman"] == pytest.approx(scipy.stats.spearmanr(ss["ss_global"], ss["sr"]).statistic)
+        assert corr.loc["all", "spearman"] == pytest.approx(
+            scipy.stats.spearmanr(ss["ss_global"], ss["sr"]).statistic)
+
+
+def test_an_ordered_arm_agent_trained_only_in_the_stages_its_curriculum_reached(tmp_path):
+    root = tmp_path / "curricula"
+    root.mkdir()
+    stages = [[("paper12-v0", "a")], [("procedural-v0", "train-000"), ("procedural-v0", "train-001")],
+              [("procedural-v0", "train-002")]]  # fmt: skip
+    (root / "similarity.json").write_text(json.dumps({"stages": [
+        {"stage": k, "scenes": [{"suite": s, "id": i} for s, i in stage]} for k, stage in enumerate(stages)]}))
+    for seed, reached in ((0, 0), (1, 1), (2, 2)):
+        _arm_agent(root, "similarity", seed, reached)
+    found = arm_agents(root, [])
+    assert [len(trained_scenes(root, "similarity", a)) for a in found["similarity"]] == [1, 3, 4]
 
 
 def test_arm_agents_come_from_the_zoo_for_single_and_from_named_folders_for_the_rest(tmp_path):
@@ -120,6 +180,14 @@ def test_arm_agents_come_from_the_zoo_for_single_and_from_named_folders_for_the_
     found = arm_agents(root, zoo)
     assert [a.name for a in found["single"]] == ["td3-local-map-a", "td3-local-map-a-s1", "td3-local-map-a-s2"]
     assert [a.name for a in found["random"]] == ["random-s0", "random-s1"] and found["cover"] == []
-    (root / "agents" / "td3-local-map-a").symlink_to(AGENTS / "td3-local-map-a")
+    assert [a.name for a in arm_agents(root, zoo, per_arm=1)["random"]] == ["random-s0"]
+    misnamed = _arm_agent(root, "cover", 1)
+    misnamed.rename(root / "agents" / "cover-s4")  # its config says seed 1
     with pytest.raises(StudyError, match="not named ARM-sSEED"):
+        arm_agents(root, zoo)
+    (root / "agents" / "cover-s4").rename(root / "agents" / "cover-s1")
+    config = json.loads((root / "agents" / "cover-s1" / "config.json").read_text())
+    config["config"]["curriculum"] = "data/curricula/random.json"  # trained on another arm's scenes
+    (root / "agents" / "cover-s1" / "config.json").write_text(json.dumps(config))
+    with pytest.raises(StudyError, match="was not trained as the cover arm is"):
         arm_agents(root, zoo)
