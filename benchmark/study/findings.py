@@ -100,7 +100,8 @@ def write_findings(study: Study, findings: Sequence[Finding], path: Path, comman
         for fig in f.figures:
             shutil.copyfile(study.out / "figures" / fig, assets / "figures" / fig)
             out += [f"![{fig}]({assets.name}/figures/{fig})", ""]
-        out += ["Tables: " + ", ".join(f"[`{t}.csv`]({assets.name}/tables/{t}.csv)" for t in f.tables), ""]
+        if f.tables:  # an experiment that ran nothing has none
+            out += ["Tables: " + ", ".join(f"[`{t}.csv`]({assets.name}/tables/{t}.csv)" for t in f.tables), ""]
         for t in f.tables:
             shutil.copyfile(study.out / "tables" / f"{t}.csv", assets / "tables" / f"{t}.csv")
         numbers.update(f.numbers)
