@@ -183,7 +183,7 @@ def _finding(study: Study, root: Path, agents: dict[str, list[ZooAgent]], needed
 def _shown(path: Path) -> str:
     """``path`` relative to the repository when it lies inside it (committed findings name no checkout)."""
     try:
-        return str(path.resolve().relative_to(CURRICULA_DIR.parent.parent.resolve()))
+        return str(path.resolve().relative_to(CURRICULA_DIR.parent.parent.resolve()))  # data/curricula -> repo
     except ValueError:
         return str(path)
 

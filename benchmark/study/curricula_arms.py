@@ -46,7 +46,7 @@ ARM_STEPS = 300_000
 ARM_SEEDS = (0, 1, 2)
 K = 8
 """Training scenes of the ``random`` and ``cover`` arms."""
-CURRICULA_DIR = DATA_DIR.parent / "curricula"
+CURRICULA_DIR = DATA_DIR / "curricula"
 _REFERENCE = f"{TRAIN_SUITE}/a"
 TRAIN_COMMAND = (
     f"`scenebench train td3 --preset fast --curriculum data/curricula/ARM.json --seed SEED --steps {ARM_STEPS} "

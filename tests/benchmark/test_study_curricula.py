@@ -14,7 +14,7 @@ import scipy.stats
 
 from benchmark.study import StudySettings, run_study
 from benchmark.study.curricula import arm_bootstrap, curricula_verdict
-from benchmark.study.curricula_arms import arm_agents, build_arm_curricula, trained_scenes
+from benchmark.study.curricula_arms import CURRICULA_DIR, arm_agents, build_arm_curricula, trained_scenes
 from benchmark.study.zoo import StudyError, load_zoo
 from metrics.similarity import ss_global
 from scenegen.curriculum import SimilarityCache, blocked_share, resolve_pool, resolve_scene
@@ -174,6 +174,7 @@ def test_an_ordered_arm_agent_trained_only_in_the_stages_its_curriculum_reached(
 
 
 def test_arm_agents_come_from_the_zoo_for_single_and_from_named_folders_for_the_rest(tmp_path):
+    assert CURRICULA_DIR == ROOT / "data" / "curricula"  # where the findings and the training commands say
     zoo = load_zoo(AGENTS)
     root = tmp_path / "curricula"
     _random_arm(root, ["train-000"], seeds=2)
