@@ -29,7 +29,7 @@ from benchmark.study.curricula_arms import ARM_SEEDS, ARMS, CURRICULA_DIR, TRAIN
 from benchmark.study.heldout import HELDOUT_SPLIT, HELDOUT_SUITE
 from benchmark.study.paper12 import TRAIN_SUITE, Finding, _fmt, cite
 from benchmark.study.zoo import ZooAgent
-from metrics.stats import correlations
+from metrics.stats import correlations, success_rates
 from scenegen.suites import load_suite
 
 __all__ = ["arm_bootstrap", "curricula", "curricula_verdict"]
@@ -74,9 +74,10 @@ def _scene_sr(study: Study, agents: list[ZooAgent], suite: str, scenes: tuple[st
                             policy_kwargs=_CHECKPOINT)  # fmt: skip
         ep = study.episodes(agent, run_dir)
         ep = ep[ep["scene"].isin(scenes) & (ep["episode"] < episodes)]
-        sr = ep.assign(s=ep["outcome"] == "success").groupby("scene")["s"].mean()
-        rows += [{"agent": agent.name, "scene": scene, "sr": float(v)} for scene, v in sr.items()]
-    return pd.DataFrame(rows, columns=["agent", "scene", "sr"])
+        rows.append(success_rates(ep, by=("scene",))[["scene", "sr"]].assign(agent=agent.name))
+    if not rows:  # an arm without agents
+        return pd.DataFrame(columns=["agent", "scene", "sr"])
+    return pd.concat(rows, ignore_index=True)[["agent", "scene", "sr"]]
 
 
 def _quantiles(values: np.ndarray) -> tuple[float, float]:

@@ -96,11 +96,13 @@ def arm_stages(root: Path, arm: str) -> list[list[tuple[str, str]]]:
     """(suite, scene) of each stage of ``arm``'s curriculum (``single``: one stage, scene ``a``)."""
     if arm == "single":
         return [[(TRAIN_SUITE, "a")]]
+    from scenegen.curriculum import load_curriculum
+
     path = root / f"{arm}.json"
     if not path.exists():
         raise StudyError(f"{path} is missing; build the arms' curricula with "
                          "`scenebench study curricula --build-curricula`")  # fmt: skip
-    return [[(s["suite"], s["id"]) for s in stage["scenes"]] for stage in json.loads(path.read_text())["stages"]]
+    return [[(s["suite"], s["id"]) for s in stage["scenes"]] for stage in load_curriculum(path)["stages"]]
 
 
 def trained_scenes(root: Path, arm: str, agent: ZooAgent) -> list[tuple[str, str]]:
@@ -134,6 +136,7 @@ def build_arm_curricula(root: Path = CURRICULA_DIR, pool: list[Any] | None = Non
     """
     from scenegen.curriculum import (
         COMPLEXITY_MEASURES,
+        CURRICULUM_FORMAT,
         SimilarityCache,
         build_curriculum,
         cover,
@@ -154,7 +157,7 @@ def build_arm_curricula(root: Path = CURRICULA_DIR, pool: list[Any] | None = Non
     drawn = sorted(np.random.default_rng(0).choice(len(pool), k, replace=False).tolist())
     chosen = cover(pool, dev, k, "mean", cache, progress=progress).chosen
     for arm, picks in (("random", drawn), ("cover", list(chosen))):
-        files[arm] = {"format": "scenebench-curriculum", "version": 1, "reference": None, "order": arm,
+        files[arm] = {"format": CURRICULUM_FORMAT[0], "version": CURRICULUM_FORMAT[1], "reference": None, "order": arm,
                       "params": {"k": k, "pool_size": len(pool)},
                       "stages": [{"stage": 0, "scenes": [{"id": pool[i].id, "suite": pool[i].suite}
                                                          for i in picks]}]}  # fmt: skip

@@ -165,7 +165,7 @@ def test_an_ordered_arm_agent_trained_only_in_the_stages_its_curriculum_reached(
     root.mkdir()
     stages = [[("paper12-v0", "a")], [("procedural-v0", "train-000"), ("procedural-v0", "train-001")],
               [("procedural-v0", "train-002")]]  # fmt: skip
-    (root / "similarity.json").write_text(json.dumps({"stages": [
+    (root / "similarity.json").write_text(json.dumps({"format": "scenebench-curriculum", "version": 1, "stages": [
         {"stage": k, "scenes": [{"suite": s, "id": i} for s, i in stage]} for k, stage in enumerate(stages)]}))
     for seed, reached in ((0, 0), (1, 1), (2, 2)):
         _arm_agent(root, "similarity", seed, reached)
