@@ -25,7 +25,15 @@ import numpy as np
 import pandas as pd
 
 from benchmark.study.context import Study
-from benchmark.study.curricula_arms import ARM_SEEDS, ARMS, CURRICULA_DIR, TRAIN_COMMAND, arm_agents, trained_scenes
+from benchmark.study.curricula_arms import (
+    ARM_SEEDS,
+    ARMS,
+    CURRICULA_DIR,
+    TRAIN_COMMAND,
+    arm_agents,
+    arm_progress,
+    trained_scenes,
+)
 from benchmark.study.heldout import HELDOUT_SPLIT, HELDOUT_SUITE
 from benchmark.study.paper12 import TRAIN_SUITE, Finding, _fmt, cite
 from benchmark.study.zoo import ZooAgent
@@ -127,6 +135,7 @@ def curricula(study: Study) -> Finding:
             frames.append(_scene_sr(study, members, suite, scenes, episodes).assign(arm=arm, suite=suite))
     points = pd.concat(frames, ignore_index=True)
     study.write_table(points, "curricula_points")
+    study.write_table(arm_progress(root, agents), "curricula_agents")
     rows, pairs = [], []
     for suite in (HELDOUT_SUITE, TRAIN_SUITE):
         r, p = _arm_tables(study, points, suite)
@@ -157,8 +166,9 @@ def _finding(study: Study, root: Path, agents: dict[str, list[ZooAgent]], needed
         numbers |= ss_numbers
         measured = (f"Mean SR on procedural-v0 test over {int(test['scenes'].max())} scenes and each arm's seeds (95 % "
                     "intervals resampling scenes and seeds; gains paired by scene; arm-against-arm differences in "
-                    "table curricula_pairs): " + "; ".join(words) + ". " + ss)  # fmt: skip
-        tables = ["curricula", "curricula_pairs", "curricula_points", "curricula_ss_global", "curricula_ss_global_corr"]
+                    "table curricula_pairs): " + "; ".join(words) + ". " + _stages(root, agents) + ss)  # fmt: skip
+        tables = ["curricula", "curricula_pairs", "curricula_points", "curricula_agents", "curricula_ss_global",
+                  "curricula_ss_global_corr"]  # fmt: skip
     else:
         measured = ("No arm beside single (the zoo's TD3 agents in scene a) has agents under "
                     f"{_shown(root)}/agents, so nothing was run.")  # fmt: skip
@@ -179,6 +189,17 @@ def _finding(study: Study, root: Path, agents: dict[str, list[ZooAgent]], needed
         "a cover set of procedural-v0 scenes transfer better to unseen scenes than training in scene a alone?",
         measured, verdict, numbers, [], tables,
     )
+
+
+def _stages(root: Path, agents: dict[str, list[ZooAgent]]) -> str:
+    """How far the ordered arms' agents got through their stages (table curricula_agents), as a sentence."""
+    progress = arm_progress(root, agents)
+    parts = [f"{arm} {', '.join(str(r) for r in g['reached'])} of {int(g['stages'].iloc[0]) - 1}"
+             for arm, g in progress.groupby("arm", sort=False) if int(g["stages"].iloc[0]) > 1]  # fmt: skip
+    if not parts:
+        return ""
+    return ("Stages the ordered arms' agents reached (after stage 0, scene a alone; table curricula_agents): "
+            + "; ".join(parts) + ". ")
 
 
 def _shown(path: Path) -> str:

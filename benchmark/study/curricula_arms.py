@@ -37,8 +37,8 @@ from benchmark.study.paper12 import LOCAL_MAP, TRAIN_SUITE
 from benchmark.study.zoo import StudyError, ZooAgent, load_zoo
 from scenegen.suites import DATA_DIR
 
-__all__ = ["ARMS", "ARM_SEEDS", "ARM_STEPS", "CURRICULA_DIR", "TRAIN_COMMAND", "K", "arm_agents", "arm_stages",
-           "build_arm_curricula", "trained_scenes"]  # fmt: skip
+__all__ = ["ARMS", "ARM_SEEDS", "ARM_STEPS", "CURRICULA_DIR", "TRAIN_COMMAND", "K", "arm_agents", "arm_progress",
+           "arm_stages", "build_arm_curricula", "trained_scenes"]  # fmt: skip
 
 ARMS = ("single", "similarity", "complexity", "random", "cover")
 ARM_STEPS = 300_000
@@ -105,16 +105,47 @@ def arm_stages(root: Path, arm: str) -> list[list[tuple[str, str]]]:
     return [[(s["suite"], s["id"]) for s in stage["scenes"]] for stage in load_curriculum(path)["stages"]]
 
 
+def _log(agent: ZooAgent) -> list[dict[str, str]]:
+    """Rows of the agent's ``curriculum.csv`` (one per finished training episode; none without the file)."""
+    path = agent.path / "curriculum.csv"
+    if not path.exists():
+        return []
+    with path.open(newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _reached(arm: str, agent: ZooAgent) -> int:
+    """The last stage ``agent``'s curriculum log records (0 for ``single`` and without a log)."""
+    return 0 if arm == "single" else max((int(r["stage"]) for r in _log(agent)), default=0)
+
+
 def trained_scenes(root: Path, arm: str, agent: ZooAgent) -> list[tuple[str, str]]:
     """The scenes ``agent`` could draw in training: every scene of the stages up to the last its ``curriculum.csv``
     records (all of a one-stage arm's; scene ``a`` for ``single``)."""
-    stages = arm_stages(root, arm)
-    reached = 0
-    log = agent.path / "curriculum.csv"
-    if arm != "single" and log.exists():
-        with log.open(newline="") as f:
-            reached = max((int(r["stage"]) for r in csv.DictReader(f)), default=0)
-    return [scene for stage in stages[: reached + 1] for scene in stage]
+    return [scene for stage in arm_stages(root, arm)[: _reached(arm, agent) + 1] for scene in stage]
+
+
+def arm_progress(root: Path, agents: dict[str, list[ZooAgent]]) -> pd.DataFrame:
+    """How far each curriculum agent got: one row per agent of every arm but ``single``.
+
+    Columns: ``arm``, ``agent``, ``stages`` (in the arm's file; stage 0 of an ordered arm is scene ``a`` alone),
+    ``reached`` (the last stage its ``curriculum.csv`` records), ``episodes`` (training episodes it logs),
+    ``advanced_at`` (the training episodes that advanced a stage, ``;``-separated) and ``train_scenes``
+    (:func:`trained_scenes`). An ordered arm whose agents stay in stage 0 trained in scene ``a`` alone, as ``single``.
+    """
+    rows = []
+    for arm, members in agents.items():
+        if arm == "single":
+            continue
+        stages = arm_stages(root, arm) if members else []
+        for agent in members:
+            log = _log(agent)
+            rows.append({"arm": arm, "agent": agent.name, "stages": len(stages), "reached": _reached(arm, agent),
+                         "episodes": len(log),
+                         "advanced_at": ";".join(r["episode"] for r in log if r["advanced"] == "1"),
+                         "train_scenes": len(trained_scenes(root, arm, agent))})  # fmt: skip
+    return pd.DataFrame(rows, columns=["arm", "agent", "stages", "reached", "episodes", "advanced_at",
+                                       "train_scenes"])  # fmt: skip
 
 
 def build_arm_curricula(root: Path = CURRICULA_DIR, pool: list[Any] | None = None, dev: list[Any] | None = None,

@@ -14,7 +14,13 @@ import scipy.stats
 
 from benchmark.study import StudySettings, run_study
 from benchmark.study.curricula import arm_bootstrap, curricula_verdict
-from benchmark.study.curricula_arms import CURRICULA_DIR, arm_agents, build_arm_curricula, trained_scenes
+from benchmark.study.curricula_arms import (
+    CURRICULA_DIR,
+    arm_agents,
+    arm_progress,
+    build_arm_curricula,
+    trained_scenes,
+)
 from benchmark.study.zoo import StudyError, load_zoo
 from metrics.similarity import ss_global
 from scenegen.curriculum import SimilarityCache, blocked_share, resolve_pool, resolve_scene
@@ -171,6 +177,10 @@ def test_an_ordered_arm_agent_trained_only_in_the_stages_its_curriculum_reached(
         _arm_agent(root, "similarity", seed, reached)
     found = arm_agents(root, [])
     assert [len(trained_scenes(root, "similarity", a)) for a in found["similarity"]] == [1, 3, 4]
+    progress = arm_progress(root, found).set_index("agent")  # what the findings say of each agent's curriculum
+    assert progress["reached"].tolist() == [0, 1, 2] and progress["train_scenes"].tolist() == [1, 3, 4]
+    assert (progress["stages"] == 3).all() and (progress["episodes"] == 3).all()
+    assert progress["advanced_at"].fillna("").astype(str).tolist() == ["", "1", "1;2"]
 
 
 def test_arm_agents_come_from_the_zoo_for_single_and_from_named_folders_for_the_rest(tmp_path):
