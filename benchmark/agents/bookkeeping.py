@@ -21,6 +21,7 @@ from benchmark.agents.folder import Curve, save_torch
 from benchmark.agents.replay import ReplayBuffer
 from benchmark.agents.visits import VisitGrid
 from benchmark.env import NavEnv
+from scenegen.mapio import OccupancyMap
 
 __all__ = ["ENV_SEED_STRIDE", "Bookkeeping", "env_seed", "linear_schedule", "stack_observations"]
 
@@ -54,16 +55,17 @@ class Bookkeeping:
     Args:
         config: The run's config (``total_steps``/``episodes``, ``rolling_window``, ``checkpoint_every``).
         out: The agent folder (``curve.csv`` goes there).
-        envs: The envs; the first one's map sizes the visit grid.
+        envs: The envs (their order is the env slots').
         rng: The run's generator (its state goes into checkpoints).
         budget: Env steps the run may take (the bar's total without an episode budget).
         label: Name of the exploration value in the progress bar (``eps``, ``noise``).
+        visit_map: Map of the training scene, which the visit grid counts cells on (default: the first env's).
     """
 
     def __init__(self, config: AgentConfig, out: Path, envs: list[NavEnv], rng: np.random.Generator, budget: int,
-                 label: str) -> None:  # fmt: skip
+                 label: str, visit_map: OccupancyMap | None = None) -> None:  # fmt: skip
         self.config, self.out, self.envs, self.rng, self.budget, self.label = config, out, envs, rng, budget, label
-        self.visits = VisitGrid(envs[0].map)
+        self.visits = VisitGrid(visit_map if visit_map is not None else envs[0].map)
         self.outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
         self.global_step, self.episode = 0, 0
         self.returns, self.lengths = [0.0] * len(envs), [0] * len(envs)

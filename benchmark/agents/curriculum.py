@@ -79,6 +79,18 @@ class Curriculum:
         if self._file.tell() == 0:
             self._writer.writerow(["episode", "stage", "suite", "scene", "success", "advanced", "slot"])
 
+    def start(self, envs: list[NavEnv]) -> list[NavEnv]:
+        """Each slot's env for its first episode, drawn from the first stage like every later one; closes ``envs``
+        (the trainer's envs of its own scene, which set the spaces: a curriculum's agent trains only where the
+        curriculum says, so an arm of pool scenes never sees the config's scene unless the file lists it)."""
+        scenes = self.schedule.scenes
+        first = []
+        for slot, env in enumerate(envs):
+            env.close()
+            pick = scenes[int(self._rng.integers(len(scenes)))]
+            first.append(self._env((pick["suite"], pick["id"], slot)))
+        return first
+
     def next_env(self, episode: int, success: bool, slot: int = 0) -> NavEnv:
         """Records the episode env slot ``slot`` just finished and returns that slot's env for its next one.
 

@@ -102,6 +102,8 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     env = envs[0]
     curriculum = Curriculum(config, out, make_env, rng) if config.curriculum else None
     train_key = (env.suite.name, env.suite_scene.id)
+    if curriculum is not None:
+        envs = curriculum.start(envs)
     q_network = init_parameters(DQNNetwork(config.observation, env.observation_space), generator).to(device)
     target_network = DQNNetwork(config.observation, env.observation_space).to(device)
     target_network.load_state_dict(q_network.state_dict())
@@ -113,7 +115,7 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     # The step budget bounds the buffer: transitions never outnumber steps.
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), env.observation_space, (), np.int64)
-    run = Bookkeeping(config, out, envs, rng, budget, "eps")
+    run = Bookkeeping(config, out, envs, rng, budget, "eps", visit_map=env.map)  # the config's scene
     if resuming:
         state = load_checkpoint(out / "checkpoints" / "latest.pt")
         q_network.load_state_dict(state["q"])

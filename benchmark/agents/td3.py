@@ -79,6 +79,8 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     env = envs[0]
     curriculum = Curriculum(config, out, make_env, rng) if config.curriculum else None
     train_key = (env.suite.name, env.suite_scene.id)
+    if curriculum is not None:
+        envs = curriculum.start(envs)
     space = env.observation_space
     actor = init_parameters(TD3Actor(config.observation, space), generator).to(device)
     critic1 = init_parameters(TD3Critic(config.observation, space), generator).to(device)
@@ -99,7 +101,7 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     )
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), space, (2,), np.float32)
-    run = Bookkeeping(config, out, envs, rng, budget, "noise")
+    run = Bookkeeping(config, out, envs, rng, budget, "noise", visit_map=env.map)  # the config's scene
     modules = {
         "actor": actor, "critic1": critic1, "critic2": critic2, "actor_target": actor_target,
         "critic1_target": critic1_target, "critic2_target": critic2_target,

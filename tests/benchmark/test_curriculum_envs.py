@@ -1,6 +1,7 @@
 """A curriculum keeps a bounded number of PyBullet worlds open, and the bound never changes a run: the same seed gives
 the same curriculum log and weights with a bound of 3 open envs (worlds closed and rebuilt all along) as with the
-default, and a curriculum restored from a checkpoint draws the episodes the unbroken one draws."""
+default, and a curriculum restored from a checkpoint draws the episodes the unbroken one draws. Every episode, each
+env's first included, runs in a scene of the curriculum."""
 
 from __future__ import annotations
 
@@ -114,3 +115,20 @@ def test_a_restored_curriculum_draws_the_episodes_the_unbroken_one_draws(three_r
     restored.restore(12, state, envs)
     assert _episodes(restored, envs, 12, 12) == expected[12:]
     restored.close()
+
+
+def test_an_agent_of_a_curriculum_without_its_config_scene_never_drives_there(three_rooms, tmp_path):
+    suite, path = three_rooms
+    curriculum = json.loads(path.read_text())
+    curriculum["stages"][0]["scenes"] = curriculum["stages"][0]["scenes"][1:]  # room2 and room3, not "room"
+    other = tmp_path / "others.json"
+    other.write_text(json.dumps(curriculum))
+    out = tmp_path / "agent"
+    rc = agents_main(["train", "td3", "--suite", str(suite), "--scene", "room", "--max-steps", "20", "--seed", "5",
+                      "--learning-starts", "60", "--num-envs", "2", "--curriculum", str(other), "--steps", "120",
+                      "--out", str(out), "--no-progress"])  # fmt: skip
+    assert rc == 0
+    # the visit grid counts the steps taken in the config's own scene: none, not even each env's first episode
+    assert int(np.load(out / "visits.npy").sum()) == 0
+    scenes = {r.split(",")[3] for r in (out / "curriculum.csv").read_text().splitlines()[1:]}
+    assert scenes and scenes <= {"room2", "room3"}
