@@ -50,8 +50,9 @@ CURRICULA_DIR = DATA_DIR / "curricula"
 _REFERENCE = f"{TRAIN_SUITE}/a"
 TRAIN_COMMAND = (
     f"`scenebench train td3 --preset fast --curriculum data/curricula/ARM.json --seed SEED --steps {ARM_STEPS} "
-    "--out RUN`, then RUN's config.json, curve.csv, curriculum.csv, model.pt, model_last.pt and visits.npy copied to "
-    "data/curricula/agents/ARM-sSEED (never its checkpoints or replay buffer)"
+    "--out RUN`, then RUN's config.json, curve.csv, curriculum.csv, model.pt and visits.npy copied to "
+    "data/curricula/agents/ARM-sSEED, with model.pt (the final weights: no `train select`) also as model_last.pt, "
+    "which the experiment scores (never its checkpoints or replay buffer)"
 )
 """How an arm agent is trained (the findings quote it while arms are short of seeds)."""
 
@@ -60,10 +61,23 @@ def _config(agent: ZooAgent) -> dict[str, Any]:
     return json.loads((agent.path / "config.json").read_text())["config"]
 
 
+def _finished(agent: ZooAgent, config: dict[str, Any]) -> bool:
+    """The agent's curve reaches its budget: its last finished episode ends within one episode limit (T_max) of
+    ARM_STEPS (the budget runs out mid-episode). A run stopped early, whose config still names the full budget,
+    falls short."""
+    path = agent.path / "curve.csv"
+    if not path.exists():
+        return False
+    with path.open(newline="") as f:
+        done = max((int(r["total_steps"]) for r in csv.DictReader(f)), default=0)
+    return done >= ARM_STEPS - int(config.get("max_steps", 0))
+
+
 def _protocol(agent: ZooAgent) -> bool:
     config = _config(agent)
     return (agent.kind == "td3" and agent.observation == LOCAL_MAP and config.get("total_steps") == ARM_STEPS
-            and config.get("preset") == "fast" and (agent.path / "model_last.pt").exists())  # fmt: skip
+            and config.get("preset") == "fast" and (agent.path / "model_last.pt").exists()
+            and _finished(agent, config))  # fmt: skip
 
 
 def arm_agents(root: Path, zoo: list[ZooAgent], per_arm: int | None = None) -> dict[str, list[ZooAgent]]:
@@ -87,7 +101,8 @@ def arm_agents(root: Path, zoo: list[ZooAgent], per_arm: int | None = None) -> d
         curriculum = str(_config(agent).get("curriculum") or "")
         if not _protocol(agent) or Path(curriculum).name != f"{arm}.json":
             raise StudyError(f"{agent.path} was not trained as the {arm} arm is (td3, local map, --preset fast, "
-                             f"{ARM_STEPS} steps, --curriculum data/curricula/{arm}.json, model_last.pt kept)")
+                             f"all {ARM_STEPS} steps in its curve.csv, --curriculum data/curricula/{arm}.json, "
+                             "model_last.pt kept)")  # fmt: skip
         found[arm].append(agent)
     return {arm: sorted(agents, key=lambda a: a.name)[:per_arm] for arm, agents in found.items()}
 

@@ -202,3 +202,12 @@ def test_arm_agents_come_from_the_zoo_for_single_and_from_named_folders_for_the_
     (root / "agents" / "cover-s1" / "config.json").write_text(json.dumps(config))
     with pytest.raises(StudyError, match="was not trained as the cover arm is"):
         arm_agents(root, zoo)
+    config["config"]["curriculum"] = "data/curricula/cover.json"
+    (root / "agents" / "cover-s1" / "config.json").write_text(json.dumps(config))
+    assert [a.name for a in arm_agents(root, zoo)["cover"]] == ["cover-s1"]
+    curve = root / "agents" / "cover-s1" / "curve.csv"
+    rows = curve.read_text().splitlines()
+    curve.unlink()  # a symlink to the shipped agent's curve: replaced by a run stopped at 200 k of its 300 k steps
+    curve.write_text("\n".join(r for r in rows if r.startswith("episode") or int(r.split(",")[2]) <= 200_000) + "\n")
+    with pytest.raises(StudyError, match=r"all 300000 steps in its curve\.csv"):
+        arm_agents(root, zoo)
