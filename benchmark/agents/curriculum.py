@@ -8,7 +8,8 @@ recorded in the order the loop finishes them (env order within a step), the slot
 at that moment, and each slot has its own env per scene, so two slots never share one simulation.
 
 Each (scene, slot) env draws its episodes from its own generator, seeded from the run's seed, the slot and the
-scene's first place in the file (never from OS entropy: the same seed gives the same run). At most
+scene's first place in the file (never from OS entropy: the same seed gives the same run; the trainer re-seeds each
+slot's first env with the slot's own seed when a fresh run starts). At most
 :data:`MAX_LIVE_ENVS` envs stay open (a PyBullet world is ~30 MB, and an ordered curriculum over a 200-scene pool
 with 8 slots would otherwise open 1,600 of them, ~48 GB): the least recently used is closed, its generator states
 (episode draws and sensor noise) kept, and a later episode in that (scene, slot) rebuilds the env with them. Every
@@ -132,16 +133,19 @@ class Curriculum:
         return len(self._envs)
 
     def state(self) -> dict[str, Any]:
-        """What a checkpoint keeps of the curriculum: the generator state of every env it made, open or closed (by
-        suite, scene and slot); the stage is rebuilt from ``curriculum.csv``."""
+        """What a checkpoint keeps of the curriculum: the generator states of every env it made, open or closed (by
+        suite, scene and slot, sorted: the file does not depend on which are open), and each slot's env; the stage
+        is rebuilt from ``curriculum.csv``."""
         states = {**self._closed, **{key: _states(env) for key, env in self._envs.items()}}
-        return {"envs": [[*key, state] for key, state in states.items()]}
+        return {"envs": [[*key, states[key]] for key in sorted(states)],
+                "current": [[slot, *self._current[slot][:2]] for slot in sorted(self._current)]}  # fmt: skip
 
     def restore(self, episodes: int, state: dict[str, Any] | None, envs: list[NavEnv]) -> None:
         """Continues a run from a checkpoint taken after ``episodes`` episodes (call before the trainer's generators
         are restored): rows of later episodes are dropped from ``curriculum.csv``, the kept outcomes replayed into
         the schedule, the generator states of ``state`` kept for the envs they belong to, and each slot of ``envs``
-        set back to the env of its last kept row (rebuilt with its state)."""
+        set back to the env it had (rebuilt with its states; call after :meth:`start`, whose env a slot keeps
+        when the checkpoint names none for it)."""
         self._file.close()
         path = Path(self._file.name)
         with path.open(newline="") as f:
@@ -155,14 +159,19 @@ class Curriculum:
         self._writer = csv.writer(self._file)
         for row in rows:
             self.schedule.record(row["success"] == "1")
+        picked = dict(self._current)  # what start() gave each slot, for a slot the checkpoint names no env of
         for key in list(self._envs):  # a restore starts from the checkpoint's generator states alone
             self._envs.pop(key).close()
         self._current.clear()
-        self._closed = {(suite, scene, int(slot)): rng_state
-                        for suite, scene, slot, rng_state in (state or {}).get("envs", [])}  # fmt: skip
-        last = {int(row["slot"]): (row["suite"], row["scene"], int(row["slot"])) for row in rows}
-        for slot, key in last.items():  # the last row of a slot names its current scene
-            envs[slot] = self._env(key)
+        saved = state or {}
+        self._closed = {(suite, scene, int(slot)): rng_state for suite, scene, slot, rng_state in saved.get("envs", [])}
+        current = {int(slot): (suite, scene, int(slot)) for slot, suite, scene in saved.get("current", [])}
+        if not current:  # a checkpoint from before slots were kept: the last row of a slot names its scene
+            current = {int(row["slot"]): (row["suite"], row["scene"], int(row["slot"])) for row in rows}
+        for slot in range(len(envs)):
+            key = current.get(slot, picked.get(slot))
+            if key is not None:
+                envs[slot] = self._env(key)
 
     def close(self) -> None:
         for env in self._envs.values():

@@ -62,15 +62,16 @@ def _config(agent: ZooAgent) -> dict[str, Any]:
 
 
 def _finished(agent: ZooAgent, config: dict[str, Any]) -> bool:
-    """The agent's curve reaches its budget: its last finished episode ends within one episode limit (T_max) of
-    ARM_STEPS (the budget runs out mid-episode). A run stopped early, whose config still names the full budget,
+    """The agent's curve reaches its budget: its last finished episode ends within one episode limit (T_max) per
+    env of ARM_STEPS (the budget, counted over all envs, runs out mid-episode: 8 envs that all time out together
+    finish their last episodes 8 T_max before it). A run stopped early, whose config still names the full budget,
     falls short."""
     path = agent.path / "curve.csv"
     if not path.exists():
         return False
     with path.open(newline="") as f:
         done = max((int(r["total_steps"]) for r in csv.DictReader(f)), default=0)
-    return done >= ARM_STEPS - int(config.get("max_steps", 0))
+    return done >= ARM_STEPS - int(config.get("num_envs", 1)) * int(config.get("max_steps", 0))
 
 
 def _protocol(agent: ZooAgent) -> bool:
@@ -99,10 +100,11 @@ def arm_agents(root: Path, zoo: list[ZooAgent], per_arm: int | None = None) -> d
         if arm not in ARMS[1:] or agent.name != f"{arm}-s{agent.seed}":
             raise StudyError(f"{agent.path} is not named ARM-sSEED (its seed) with ARM one of {', '.join(ARMS[1:])}")
         curriculum = str(_config(agent).get("curriculum") or "")
-        if not _protocol(agent) or Path(curriculum).name != f"{arm}.json":
+        logged = (agent.path / "curriculum.csv").exists()  # the stages it reached, which its training scenes follow
+        if not _protocol(agent) or Path(curriculum).name != f"{arm}.json" or not logged:
             raise StudyError(f"{agent.path} was not trained as the {arm} arm is (td3, local map, --preset fast, "
                              f"all {ARM_STEPS} steps in its curve.csv, --curriculum data/curricula/{arm}.json, "
-                             "model_last.pt kept)")  # fmt: skip
+                             "model_last.pt and curriculum.csv kept)")  # fmt: skip
         found[arm].append(agent)
     return {arm: sorted(agents, key=lambda a: a.name)[:per_arm] for arm, agents in found.items()}
 

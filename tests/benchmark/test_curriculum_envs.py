@@ -87,7 +87,11 @@ def _episodes(curriculum: Curriculum, envs: list[NavEnv], first: int, n: int) ->
     return drawn
 
 
-def test_a_restored_curriculum_draws_the_episodes_the_unbroken_one_draws(three_rooms, tmp_path, monkeypatch):
+# after 1 pick slot 1 has finished no episode (no row names its scene); old: a checkpoint written before the
+# sensor generators and the slots' envs were kept (its episode generators alone)
+@pytest.mark.parametrize(("stop_at", "old"), [(1, False), (12, False), (12, True)])
+def test_a_restored_curriculum_draws_the_episodes_the_unbroken_one_draws(three_rooms, tmp_path, monkeypatch, stop_at,
+                                                                         old):  # fmt: skip
     suite, path = three_rooms
     monkeypatch.setattr(curriculum_module, "MAX_LIVE_ENVS", 3)  # 2 slots x 3 scenes: worlds close and reopen
     config = TD3Config(suite=str(suite), scene="room", seed=5, curriculum=str(path))
@@ -96,24 +100,31 @@ def test_a_restored_curriculum_draws_the_episodes_the_unbroken_one_draws(three_r
         return NavEnv(suite_name, scene, observation="dense", action="td3", seed=env_seed(5, slot))
 
     def fresh(out: Path, rng: np.random.Generator) -> tuple[Curriculum, list[NavEnv]]:
-        out.mkdir()
-        return Curriculum(config, out, make_env, rng), [make_env(str(suite), "room", i) for i in range(2)]
+        """A curriculum and its slots' first envs, as the trainer makes them."""
+        out.mkdir(exist_ok=True)
+        curriculum = Curriculum(config, out, make_env, rng)
+        return curriculum, curriculum.start([make_env(str(suite), "room", i) for i in range(2)])
+
+    def first(envs: list[NavEnv]) -> list[tuple]:
+        return [(env.suite_scene.id, *env.reset()[1]["pose"]) for env in envs]
 
     unbroken, envs = fresh(tmp_path / "unbroken", np.random.default_rng(1))
-    expected = _episodes(unbroken, envs, 0, 24)
+    expected = first(envs), _episodes(unbroken, envs, 0, 24)
     unbroken.close()
-    assert len({(scene, slot) for scene, slot, _, _ in expected}) == 6  # every (scene, slot) env was made
+    assert len({(scene, slot) for scene, slot, _, _ in expected[1]}) == 6  # every (scene, slot) env was made
     picks = np.random.default_rng(1)  # the trainer's generator, which the curriculum draws its scenes from
     stopped, envs = fresh(tmp_path / "stopped", picks)
-    assert _episodes(stopped, envs, 0, 12) == expected[:12]
+    assert first(envs) == expected[0] and _episodes(stopped, envs, 0, stop_at) == expected[1][:stop_at]
     state, rng_state = stopped.state(), picks.bit_generator.state
+    if old:
+        state = {"envs": [[name, scene, slot, kept["episodes"]] for name, scene, slot, kept in state["envs"]]}
     stopped.close()
+    # the trainer on --resume: a new curriculum, start(), restore(), then its own generator from the checkpoint
     rng = np.random.default_rng(1)
-    rng.bit_generator.state = rng_state  # the trainer restores its own generator from the checkpoint
-    restored = Curriculum(config, tmp_path / "stopped", make_env, rng)
-    envs = [make_env(str(suite), "room", i) for i in range(2)]
-    restored.restore(12, state, envs)
-    assert _episodes(restored, envs, 12, 12) == expected[12:]
+    restored, envs = fresh(tmp_path / "stopped", rng)
+    restored.restore(stop_at, state, envs)
+    rng.bit_generator.state = rng_state
+    assert _episodes(restored, envs, stop_at, 24 - stop_at) == expected[1][stop_at:]
     restored.close()
 
 
@@ -129,6 +140,7 @@ def test_an_agent_of_a_curriculum_without_its_config_scene_never_drives_there(th
                       "--out", str(out), "--no-progress"])  # fmt: skip
     assert rc == 0
     # the visit grid counts the steps taken in the config's own scene: none, not even each env's first episode
-    assert int(np.load(out / "visits.npy").sum()) == 0
+    visits = np.load(out / "visits.npy")
+    assert int(visits.sum()) == 0 and visits.shape == NavEnv(str(suite), "room").map.grid.shape  # room's own grid
     scenes = {r.split(",")[3] for r in (out / "curriculum.csv").read_text().splitlines()[1:]}
     assert scenes and scenes <= {"room2", "room3"}

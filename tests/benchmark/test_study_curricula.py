@@ -207,7 +207,17 @@ def test_arm_agents_come_from_the_zoo_for_single_and_from_named_folders_for_the_
     assert [a.name for a in arm_agents(root, zoo)["cover"]] == ["cover-s1"]
     curve = root / "agents" / "cover-s1" / "curve.csv"
     rows = curve.read_text().splitlines()
-    curve.unlink()  # a symlink to the shipped agent's curve: replaced by a run stopped at 200 k of its 300 k steps
-    curve.write_text("\n".join(r for r in rows if r.startswith("episode") or int(r.split(",")[2]) <= 200_000) + "\n")
+    curve.unlink()  # a symlink to the shipped agent's curve, replaced by shorter ones:
+
+    def ending(steps: int) -> None:
+        curve.write_text("\n".join(r for r in rows if r.startswith("episode") or int(r.split(",")[2]) <= steps) + "\n")
+
+    ending(294_000)  # 8 envs whose episodes all time out (T_max 1,000) end together up to 8,000 steps early
+    assert [a.name for a in arm_agents(root, zoo)["cover"]] == ["cover-s1"]
+    ending(200_000)  # a run stopped at 200 k of its 300 k steps
     with pytest.raises(StudyError, match=r"all 300000 steps in its curve\.csv"):
+        arm_agents(root, zoo)
+    ending(300_000)
+    (root / "agents" / "cover-s1" / "curriculum.csv").unlink()  # no record of the stages it trained in
+    with pytest.raises(StudyError, match=r"curriculum\.csv kept"):
         arm_agents(root, zoo)
