@@ -24,8 +24,9 @@ SETUP_DIFFERENCES = (
     "Agents: the paper's SS_local figure pools 17 DQN agents and its comparisons 5 agents per observation and "
     "algorithm; the zoo's counts are in the table above. Few agents widen every interval and weaken every verdict.",
     "Training: the zoo's agents were trained with the `fast` presets (8 environments, Double DQN with 3-step "
-    "returns, a potential-based progress reward, T_max 1,000 steps) or, for the first DQN agent, Table I with its "
-    "learning rate lowered by hand; the paper trained every agent with Table I (DQN 18 h, TD3 3 h on an RTX 3070).",
+    "returns, a potential-based progress reward, T_max 1,000 steps) or, for the first DQN agent, Table I's "
+    "network with Double DQN, 5-step returns and a learning rate lowered by hand in phases (its config.json lists "
+    "them); the paper trained every agent with Table I (DQN 18 h, TD3 3 h on an RTX 3070).",
     "Networks: the paper gives layer types, not all sizes; the project's map trunk (~0.2 M parameters, stride-4 "
     "first convolution, 4 x 4 max-pool) is its own choice (`benchmark/agents/networks.py`).",
     "Scenes: paper12-v0 rebuilds the paper's 12 scenes from its figure (10 m x 10 m, PyBullet as in the paper), "
