@@ -59,13 +59,14 @@ class Bookkeeping:
         rng: The run's generator (its state goes into checkpoints).
         budget: Env steps the run may take (the bar's total without an episode budget).
         label: Name of the exploration value in the progress bar (``eps``, ``noise``).
-        visit_map: Map of the training scene, which the visit grid counts cells on (default: the first env's).
+        visit_map: Map of the training scene, which the visit grid counts cells on (a curriculum's envs may
+            be elsewhere).
     """
 
     def __init__(self, config: AgentConfig, out: Path, envs: list[NavEnv], rng: np.random.Generator, budget: int,
-                 label: str, visit_map: OccupancyMap | None = None) -> None:  # fmt: skip
+                 label: str, visit_map: OccupancyMap) -> None:  # fmt: skip
         self.config, self.out, self.envs, self.rng, self.budget, self.label = config, out, envs, rng, budget, label
-        self.visits = VisitGrid(visit_map if visit_map is not None else envs[0].map)
+        self.visits = VisitGrid(visit_map)
         self.outcomes: collections.deque[bool] = collections.deque(maxlen=config.rolling_window)
         self.global_step, self.episode = 0, 0
         self.returns, self.lengths = [0.0] * len(envs), [0] * len(envs)

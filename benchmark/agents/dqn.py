@@ -115,7 +115,7 @@ def train_dqn(config: DQNConfig, out: str | Path, resume: bool = False, progress
     # The step budget bounds the buffer: transitions never outnumber steps.
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), env.observation_space, (), np.int64)
-    run = Bookkeeping(config, out, envs, rng, budget, "eps", visit_map=env.map)  # the config's scene
+    run = Bookkeeping(config, out, envs, rng, budget, "eps", env.map)  # visits: the config's scene
     if resuming:
         state = load_checkpoint(out / "checkpoints" / "latest.pt")
         q_network.load_state_dict(state["q"])

@@ -101,7 +101,7 @@ def train_td3(config: TD3Config, out: str | Path, resume: bool = False, progress
     )
     budget = config.total_steps if config.episodes is None else config.episodes * config.max_steps
     buffer = ReplayBuffer(min(config.buffer_size, budget), space, (2,), np.float32)
-    run = Bookkeeping(config, out, envs, rng, budget, "noise", visit_map=env.map)  # the config's scene
+    run = Bookkeeping(config, out, envs, rng, budget, "noise", env.map)  # visits: the config's scene
     modules = {
         "actor": actor, "critic1": critic1, "critic2": critic2, "actor_target": actor_target,
         "critic1_target": critic1_target, "critic2_target": critic2_target,

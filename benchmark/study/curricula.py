@@ -123,7 +123,7 @@ def curricula(study: Study) -> Finding:
     agents = arm_agents(root, study.zoo, per_arm)
     needed = per_arm or len(ARM_SEEDS)
     if not any(agents[arm] for arm in ARMS[1:]):  # nothing to compare single with: no runs
-        return _finding(study, root, agents, needed, pd.DataFrame(columns=_COLUMNS), pd.DataFrame(), None)
+        return _finding(study, root, agents, needed, pd.DataFrame(columns=_COLUMNS), pd.DataFrame(), None, None)
     test_scenes = tuple(s.id for s in load_suite(HELDOUT_SUITE).split(HELDOUT_SPLIT))
     if study.settings.heldout_scenes is not None:
         test_scenes = test_scenes[: study.settings.heldout_scenes]
@@ -135,7 +135,8 @@ def curricula(study: Study) -> Finding:
             frames.append(_scene_sr(study, members, suite, scenes, episodes).assign(arm=arm, suite=suite))
     points = pd.concat(frames, ignore_index=True)
     study.write_table(points, "curricula_points")
-    study.write_table(arm_progress(root, agents), "curricula_agents")
+    progress = arm_progress(root, agents)
+    study.write_table(progress, "curricula_agents")
     rows, pairs = [], []
     for suite in (HELDOUT_SUITE, TRAIN_SUITE):
         r, p = _arm_tables(study, points, suite)
@@ -145,11 +146,11 @@ def curricula(study: Study) -> Finding:
     pair_table = pd.DataFrame(pairs, columns=["suite", "arm", "other", "diff", "low", "high"])
     study.write_table(table, "curricula")
     study.write_table(pair_table, "curricula_pairs")
-    return _finding(study, root, agents, needed, table, pair_table, points)
+    return _finding(study, root, agents, needed, table, pair_table, points, progress)
 
 
 def _finding(study: Study, root: Path, agents: dict[str, list[ZooAgent]], needed: int, table: pd.DataFrame,
-             pairs: pd.DataFrame, points: pd.DataFrame | None) -> Finding:  # fmt: skip
+             pairs: pd.DataFrame, points: pd.DataFrame | None, progress: pd.DataFrame | None) -> Finding:  # fmt: skip
     numbers: dict[str, Any] = {}
     test = table[table["suite"] == HELDOUT_SUITE]
     words = []
@@ -166,7 +167,7 @@ def _finding(study: Study, root: Path, agents: dict[str, list[ZooAgent]], needed
         numbers |= ss_numbers
         measured = (f"Mean SR on procedural-v0 test over {int(test['scenes'].max())} scenes and each arm's seeds (95 % "
                     "intervals resampling scenes and seeds; gains paired by scene; arm-against-arm differences in "
-                    "table curricula_pairs): " + "; ".join(words) + ". " + _stages(root, agents) + ss)  # fmt: skip
+                    "table curricula_pairs): " + "; ".join(words) + ". " + _stages(progress) + ss)  # fmt: skip
         tables = ["curricula", "curricula_pairs", "curricula_points", "curricula_agents", "curricula_ss_global",
                   "curricula_ss_global_corr"]  # fmt: skip
     else:
@@ -191,9 +192,8 @@ def _finding(study: Study, root: Path, agents: dict[str, list[ZooAgent]], needed
     )
 
 
-def _stages(root: Path, agents: dict[str, list[ZooAgent]]) -> str:
+def _stages(progress: pd.DataFrame) -> str:
     """How far the ordered arms' agents got through their stages (table curricula_agents), as a sentence."""
-    progress = arm_progress(root, agents)
     parts = [f"{arm} {', '.join(str(r) for r in g['reached'])} of {int(g['stages'].iloc[0]) - 1}"
              for arm, g in progress.groupby("arm", sort=False) if int(g["stages"].iloc[0]) > 1]  # fmt: skip
     if not parts:

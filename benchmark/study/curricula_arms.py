@@ -131,15 +131,16 @@ def _log(agent: ZooAgent) -> list[dict[str, str]]:
         return list(csv.DictReader(f))
 
 
-def _reached(arm: str, agent: ZooAgent) -> int:
-    """The last stage ``agent``'s curriculum log records (0 for ``single`` and without a log)."""
-    return 0 if arm == "single" else max((int(r["stage"]) for r in _log(agent)), default=0)
+def _reached(log: list[dict[str, str]]) -> int:
+    """The last stage a curriculum log records (0 without rows)."""
+    return max((int(r["stage"]) for r in log), default=0)
 
 
 def trained_scenes(root: Path, arm: str, agent: ZooAgent) -> list[tuple[str, str]]:
     """The scenes ``agent`` could draw in training: every scene of the stages up to the last its ``curriculum.csv``
     records (all of a one-stage arm's; scene ``a`` for ``single``)."""
-    return [scene for stage in arm_stages(root, arm)[: _reached(arm, agent) + 1] for scene in stage]
+    reached = 0 if arm == "single" else _reached(_log(agent))
+    return [scene for stage in arm_stages(root, arm)[: reached + 1] for scene in stage]
 
 
 def arm_progress(root: Path, agents: dict[str, list[ZooAgent]]) -> pd.DataFrame:
@@ -157,10 +158,11 @@ def arm_progress(root: Path, agents: dict[str, list[ZooAgent]]) -> pd.DataFrame:
         stages = arm_stages(root, arm) if members else []
         for agent in members:
             log = _log(agent)
-            rows.append({"arm": arm, "agent": agent.name, "stages": len(stages), "reached": _reached(arm, agent),
+            reached = _reached(log)
+            rows.append({"arm": arm, "agent": agent.name, "stages": len(stages), "reached": reached,
                          "episodes": len(log),
                          "advanced_at": ";".join(r["episode"] for r in log if r["advanced"] == "1"),
-                         "train_scenes": len(trained_scenes(root, arm, agent))})  # fmt: skip
+                         "train_scenes": sum(len(stage) for stage in stages[: reached + 1])})  # fmt: skip
     return pd.DataFrame(rows, columns=["arm", "agent", "stages", "reached", "episodes", "advanced_at",
                                        "train_scenes"])  # fmt: skip
 
